@@ -35,7 +35,7 @@ HERE = pathlib.Path(__file__).parent
 CASE = "thesis-ch2-2000rpm"
 SPEEDS = "engine.speed=" + ",".join(f"{n}rpm" for n in range(1500, 2700, 150))  # 8 points
 TARGET = 0.65
-REPEATS = 2
+REPEATS = 3
 
 
 def _sweep(out: pathlib.Path, *args: str) -> tuple[float, float]:

@@ -7,6 +7,7 @@ Subcommands live in their own modules and are imported only when used, so
 
 from __future__ import annotations
 
+import gc
 import importlib
 import sys
 
@@ -76,5 +77,21 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def exit_program(code: int) -> None:
+    """Exit with ``code`` without the garbage collector's passes over every object at shutdown.
+
+    After a cycle the interpreter's finalisation spends ~0.4 s in the cyclic
+    collector traversing numba's and xarray's object graphs; frozen objects are
+    skipped (their memory is returned to the system with the process).
+    """
+    gc.freeze()
+    sys.exit(code)
+
+
+def run() -> None:
+    """The ``conjunct`` program (console script): `main` on ``sys.argv``, then `exit_program`."""
+    exit_program(main())
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    run()

@@ -69,8 +69,8 @@ class Engine:
         if np.any(p <= 0):
             raise InputError("engine.cylinder_pressure", self.cylinder_pressure,
                              "absolute pressures > 0 Pa")
-        object.__setattr__(self, "trace_angle", tuple(a))
-        object.__setattr__(self, "trace_pressure", tuple(p))
+        object.__setattr__(self, "trace_angle", tuple(a.tolist()))  # Python floats: cheap to pickle
+        object.__setattr__(self, "trace_pressure", tuple(p.tolist()))
 
     @property
     def speed_rpm(self) -> float:

@@ -91,8 +91,8 @@ class Ring:
             if x[0] > -half * (1 - 1e-9) or x[-1] < half * (1 - 1e-9):
                 raise InputError("ring.profile", f"table x in [{x[0]:.4g}, {x[-1]:.4g}] m",
                                  f"x covering the face [-{half:.4g}, {half:.4g}] m")
-            object.__setattr__(self, "table_x", tuple(x))
-            object.__setattr__(self, "table_h", tuple(h))
+            object.__setattr__(self, "table_x", tuple(x.tolist()))
+            object.__setattr__(self, "table_h", tuple(h.tolist()))
 
     def profile_height(self, x):
         """Profile height h_s(x) (m) at axial positions ``x`` (m), not shifted."""

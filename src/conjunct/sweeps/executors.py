@@ -23,6 +23,7 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
+import math
 import traceback
 import uuid
 import warnings
@@ -36,7 +37,7 @@ from conjunct.errors import InputError
 from conjunct.sweeps.spec import SweepPoint
 
 __all__ = ["PointResult", "point_curves", "run_point", "point_paths", "is_finished", "pending",
-           "run_serial", "run_dask", "connect"]
+           "run_serial", "run_dask", "connect", "local_cluster", "warm_up"]
 
 #: attributes of a point file that identify the point
 ATTR_ID, ATTR_CASE, ATTR_OVERRIDES = "sweep_point_id", "sweep_case", "sweep_overrides"
@@ -207,6 +208,85 @@ def connect(scheduler: str, timeout: float = 10.0):
                          str(exc).splitlines()[0] if str(exc) else "") from None
 
 
+#: solver settings of the warm-up run: the code paths of a point, at ~1 % of its cost
+WARM_UP_SOLVER = {"nodes": 24, "crank_step": math.radians(2.0), "warmup": 0.0}
+
+
+def warm_up(point: SweepPoint, summary: Callable | None = cycle_summary) -> None:
+    """Run a coarse copy of ``point`` (default runner) through `run_point` in a scratch directory.
+
+    Loads in this process what a first point would: the numba kernels from
+    their cache, numba's lazily imported typing registries, the unit registry,
+    the netCDF writer (~0.5 s alone; ~1 s in each of two workers doing it at
+    once). Best effort: nothing is kept and errors are ignored (the point
+    itself reports them).
+    """
+    import tempfile
+
+    with contextlib.suppress(Exception), tempfile.TemporaryDirectory() as tmp:
+        case = point.case
+        case = dataclasses.replace(case, solver=dataclasses.replace(case.solver, **WARM_UP_SOLVER))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            run_point(dataclasses.replace(point, id="warm-up", case=case), Path(tmp), None, summary)
+
+
+def _import_for_workers(runner: Callable | None) -> None:
+    """Import, before the workers are forked from this process, what every point needs.
+
+    Forked workers inherit the modules (spawned ones start cold and would each
+    pay ~1 s of imports). ``dask.array`` is one of them: xarray imports it with
+    the first Dataset it builds when dask is installed, in each worker and here
+    as the first result arrives.
+    """
+    _default_runner() if runner is None else runner
+    from conjunct.io.results import write_netcdf  # noqa: F401
+
+    with contextlib.suppress(ImportError):
+        import dask.array  # noqa: F401
+
+
+@contextlib.contextmanager
+def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_point: SweepPoint | None = None,
+                  summary: Callable | None = cycle_summary):
+    """A `distributed.Client` of a new `LocalCluster` of ``workers`` processes, one thread each.
+
+    The workers are forked from this process after it has imported the
+    runner's modules (`_import_for_workers`) and, given ``warm_up_point``, run
+    a coarse copy of it (`warm_up`, default runner only), so that they start
+    with the kernels loaded: once here instead of once per worker, and the
+    workers' first points run at full speed. The objects that exist at the fork
+    are frozen (`gc.freeze`) meanwhile, so that the workers' collector does not
+    traverse (and copy) the inherited heap. The cluster is shut down on leaving.
+    """
+    import gc
+    import logging
+
+    import dask
+    from dask.distributed import Client, LocalCluster
+
+    _import_for_workers(runner)
+    if warm_up_point is not None and runner is None:
+        warm_up(warm_up_point, summary)
+    # the workers' statistical profiler samples the running task every 10 ms: not needed
+    # and a busy default HTTP port (another cluster) is only a warning: keep it off stderr
+    config = {"distributed.worker.profile.enabled": False,
+              "distributed.worker.multiprocessing-method": "fork"}
+    gc.freeze()
+    try:
+        with dask.config.set(config), warnings.catch_warnings():
+            warnings.filterwarnings("ignore", message="Port .* is already in use")
+            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                                   dashboard_address=None, silence_logs=logging.ERROR)
+    finally:
+        gc.unfreeze()
+    try:
+        with Client(cluster) as client:
+            yield client
+    finally:
+        cluster.close()
+
+
 def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2,
              scheduler: str | None = None, runner: Callable | None = None,
              summary: Callable | None = cycle_summary, retries: int = 2,
@@ -217,7 +297,7 @@ def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2
     Parameters
     ----------
     workers : int
-        Worker processes (one thread each) of the `LocalCluster` started when
+        Worker processes (one thread each) of the `local_cluster` started when
         neither ``scheduler`` nor ``client`` is given.
     scheduler : str, optional
         Address of an existing scheduler (``tcp://host:8786``); its workers
@@ -231,33 +311,16 @@ def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2
     client : distributed.Client, optional
         Use this client (it is not closed).
     """
-    import logging
+    from dask.distributed import as_completed
 
-    import dask
-    from dask.distributed import Client, LocalCluster, as_completed
-
-    cluster = None
-    own_client = client is None
-    if client is None:
-        if scheduler:
-            client = connect(scheduler)
-        else:
-            # Local workers are forked from this process after it has imported the
-            # runner's modules, so they do not each pay the imports again (spawned
-            # workers start cold); each loads the numba kernels once, in parallel.
-            _default_runner() if runner is None else runner
-            # the workers' statistical profiler samples the running task every 10 ms: not needed
-            # and a busy default HTTP port (another cluster) is only a warning: keep it off stderr
-            config = {"distributed.worker.profile.enabled": False,
-                      "distributed.worker.multiprocessing-method": "fork"}
-            with dask.config.set(config), warnings.catch_warnings():
-                warnings.filterwarnings("ignore", message="Port .* is already in use")
-                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                       dashboard_address=None, silence_logs=logging.ERROR)
-            client = Client(cluster)
-    results = []
-    run = uuid.uuid4().hex[:8]  # fresh keys: a scheduler remembers the outcome of an old key
-    try:
+    with contextlib.ExitStack() as stack:
+        if client is None and scheduler:
+            client = stack.enter_context(contextlib.closing(connect(scheduler)))
+        elif client is None:
+            client = stack.enter_context(local_cluster(workers, runner=runner, summary=summary,
+                                                       warm_up_point=points[0] if points else None))
+        results = []
+        run = uuid.uuid4().hex[:8]  # fresh keys: a scheduler remembers the outcome of an old key
         futures = {client.submit(run_point, p, points_dir, runner, summary, key=f"conjunct-point-{p.id}-{run}",
                                  pure=False, retries=retries): p for p in points}
         for future in as_completed(futures):
@@ -273,9 +336,4 @@ def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2
             results.append(result)
             if on_done is not None:
                 on_done(result)
-    finally:
-        if own_client:
-            client.close()
-            if cluster is not None:
-                cluster.close()
-    return results
+        return results

@@ -1,0 +1,5 @@
+"""``python -m conjunct ...`` = the ``conjunct`` program."""
+
+from conjunct.cli.main import run
+
+run()
