@@ -268,9 +268,16 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_p
     _import_for_workers(runner)
     if warm_up_point is not None and runner is None:
         warm_up(warm_up_point, summary)
-    # the workers' statistical profiler samples the running task every 10 ms: not needed
-    # and a busy default HTTP port (another cluster) is only a warning: keep it off stderr
+    # the workers' statistical profiler samples the running task every 10 ms, and the
+    # monitors (event-loop ticks every 20 ms, memory every 100 ms, system every 500 ms,
+    # stealing every 100 ms) cost ~8 % of a core in all, taken from the points: sampled
+    # less often here (points are CPU-bound tasks of seconds); and a busy default HTTP port
+    # (another cluster) is only a warning: keep it off stderr
     config = {"distributed.worker.profile.enabled": False,
+              "distributed.admin.tick.interval": "500ms",
+              "distributed.worker.memory.monitor-interval": "1s",
+              "distributed.admin.system-monitor.interval": "5s",
+              "distributed.scheduler.work-stealing-interval": "500ms",
               "distributed.worker.multiprocessing-method": "fork"}
     gc.freeze()
     try:
