@@ -8,7 +8,10 @@ cluster start and shutdown, per-point netCDF files, sweep.nc):
 * ``--workers 2`` (LocalCluster, 2 processes, 1 thread each) and
 * ``--serial`` (the eight points one after another in one process);
 
-target: dask / serial <= 0.65. Also reports the per-point solver time
+target: dask / serial <= 0.65 (best of ``REPEATS`` each, alternating). For
+comparison, the same sweep with longer points (``solver.nodes = 400``, best of
+``REPEATS_LONG``): only the fixed costs do not split over the workers, so the
+ratio falls as the points get longer. Also reports the per-point solver time
 (``solver_time_s``) in both sweeps next to that of single runs in one process
 (the first includes loading the numba kernels from the disk cache, the others
 are warm): a worker that re-compiled kernels per point would show seconds per
@@ -35,7 +38,9 @@ HERE = pathlib.Path(__file__).parent
 CASE = "thesis-ch2-2000rpm"
 SPEEDS = "engine.speed=" + ",".join(f"{n}rpm" for n in range(1500, 2700, 150))  # 8 points
 TARGET = 0.65
-REPEATS = 3
+REPEATS = 5
+LONG = ("--set", "solver.nodes=400")  # ~2.5x longer points
+REPEATS_LONG = 2
 
 
 def _sweep(out: pathlib.Path, *args: str) -> tuple[float, float]:
@@ -63,7 +68,7 @@ def main() -> int:
 
     from conjunct.sweeps.combine import TIMING_VARIABLES
 
-    times = {"serial": [], "dask": []}
+    times = {"serial": [], "dask": [], "serial_long": [], "dask_long": []}
     cpu = {"serial": [], "dask": []}
     load_before = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
@@ -73,6 +78,9 @@ def main() -> int:
                 wall, used = _sweep(tmp / f"{kind}{i}", *args)
                 times[kind].append(wall)
                 cpu[kind].append(used)
+        for i in range(REPEATS_LONG):
+            for kind, args in (("serial_long", ("--serial", *LONG)), ("dask_long", ("--workers", "2", *LONG))):
+                times[kind].append(_sweep(tmp / f"{kind}{i}", *args)[0])
         serial = xr.load_dataset(tmp / "serial0" / "sweep.nc", engine="h5netcdf")
         dask = xr.load_dataset(tmp / "dask0" / "sweep.nc", engine="h5netcdf")
     identical = all(np.array_equal(serial[n].values, dask[n].values, equal_nan=serial[n].dtype.kind == "f")
@@ -90,6 +98,10 @@ def main() -> int:
         # CPU seconds of all processes of each run: the work the two cores had to share
         "serial_cpu_s": [round(t, 3) for t in cpu["serial"]], "dask_cpu_s": [round(t, 3) for t in cpu["dask"]],
         "ratio": round(ratio, 3), "target_ratio": TARGET, "passed": ratio <= TARGET,
+        "median_ratio": round(statistics.median(times["dask"]) / statistics.median(times["serial"]), 3),
+        "long_points": {"set": " ".join(LONG[1:]), "serial_wall_s": [round(t, 3) for t in times["serial_long"]],
+                        "dask_wall_s": [round(t, 3) for t in times["dask_long"]],
+                        "ratio": round(min(times["dask_long"]) / min(times["serial_long"]), 3)},
         "point_solver_time_serial_s": point_serial, "point_solver_time_dask_s": point_dask,
         "median_point_solver_time_serial_s": round(statistics.median(point_serial), 4),
         "median_point_solver_time_dask_s": round(statistics.median(point_dask), 4),
@@ -103,7 +115,9 @@ def main() -> int:
     out.parent.mkdir(exist_ok=True)
     out.write_text(json.dumps(result, indent=2) + "\n")
     print(f"sweep: 8 points, serial {t_serial:.2f} s, 2-worker LocalCluster {t_dask:.2f} s, ratio {ratio:.2f} "
-          f"(target <= {TARGET}); per-point solver time median serial "
+          f"(target <= {TARGET}; median ratio {result['median_ratio']:.2f}); with {LONG[1]}: serial "
+          f"{min(times['serial_long']):.2f} s, LocalCluster {min(times['dask_long']):.2f} s, ratio "
+          f"{result['long_points']['ratio']:.2f}; per-point solver time median serial "
           f"{result['median_point_solver_time_serial_s']:.3f} s, dask {result['median_point_solver_time_dask_s']:.3f} s, "
           f"single warm run {statistics.median(single[1:]):.3f} s; identical results: {identical}")
     return 0 if result["passed"] and identical else 1

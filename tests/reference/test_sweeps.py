@@ -124,3 +124,18 @@ def test_killed_worker_point_fails_then_resume_equals_serial(client, serial, tmp
     resumed = run_sweep(CASE, VARY, tmp_path / "out", overrides=COARSE, client=client, runner=runner)
     assert resumed.skipped == 4 - len(failed) and not resumed.failed
     assert_identical(resumed, serial)
+
+
+def test_own_local_cluster_equals_serial(serial, tmp_path):
+    """`run_sweep` on the LocalCluster it starts itself (workers forked from a warmed-up, frozen heap).
+
+    Reference: the serial sweep of the same points, bit for bit; the warm-up run
+    leaves nothing in the output directory, and this process's heap is unfrozen after.
+    """
+    import gc
+
+    run = run_sweep(CASE, VARY, tmp_path, overrides=COARSE, workers=2)
+    assert not run.failed
+    assert_identical(run, serial)
+    assert sorted(p.name for p in (tmp_path / "points").iterdir()) == sorted(f"{p.id}.nc" for p in run.points)
+    assert gc.get_freeze_count() == 0

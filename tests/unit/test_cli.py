@@ -117,6 +117,16 @@ def test_installed_script_bad_input(tmp_path):
     assert proc.stdout == "" and list(tmp_path.iterdir()) == []
 
 
+def test_python_m_conjunct_exits_like_the_script(tmp_path):
+    """``python -m conjunct`` runs the program and exits with its status (0, or 2 for bad input)."""
+    ok = subprocess.run([sys.executable, "-m", "conjunct", "cases"], capture_output=True, text=True,
+                        cwd=tmp_path, timeout=120)
+    assert ok.returncode == 0 and "thesis-ch2-2000rpm" in ok.stdout and ok.stderr == ""
+    bad = subprocess.run([sys.executable, "-m", "conjunct", "run", "no-such-case"], capture_output=True, text=True,
+                         cwd=tmp_path, timeout=120)
+    assert bad.returncode == 2 and bad.stdout == "" and len(bad.stderr.splitlines()) == 1
+
+
 @pytest.fixture(scope="module")
 def coarse_run(tmp_path_factory):
     """The DESIGN.md example file, run as it is apart from a coarse grid and step."""
