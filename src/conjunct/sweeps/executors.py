@@ -13,9 +13,10 @@ On Dask every point is a task (``retries`` for exceptions outside the point's
 own error handling); a task whose worker dies is rescheduled by the scheduler
 on another worker, so the work is redone, and whatever was written stays.
 Worker processes are reused across points, so numba kernels (``cache=True``)
-are loaded once per worker, not per point; local workers are forked from the
-client process after it has imported the runner, so they start without the
-imports.
+are never loaded per point; local workers (`local_cluster`) are forked from the
+client process after it has imported the runner and run a coarse copy of the
+first point (`warm_up`), so they start with the imports done and the kernels
+loaded.
 """
 
 from __future__ import annotations
@@ -279,6 +280,7 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_p
               "distributed.admin.system-monitor.interval": "5s",
               "distributed.scheduler.work-stealing-interval": "500ms",
               "distributed.worker.multiprocessing-method": "fork"}
+    ours = gc.get_freeze_count() == 0  # a caller's own frozen objects stay frozen
     gc.freeze()
     try:
         with dask.config.set(config), warnings.catch_warnings():
@@ -286,7 +288,8 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_p
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                    dashboard_address=None, silence_logs=logging.ERROR)
     finally:
-        gc.unfreeze()
+        if ours:
+            gc.unfreeze()
     try:
         with Client(cluster) as client:
             yield client
