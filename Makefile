@@ -17,13 +17,23 @@ $(VENV)/.installed-test: pyproject.toml | $(BIN)/python
 	$(BIN)/python -m pip install -q -e '.[test,dask]'
 	touch $@ $(VENV)/.installed
 
-run: $(VENV)/.installed
+# numba's disk cache (cache=True) notices edits to the file that holds a jitted
+# function, not to the jitted functions it calls in other files, so an edit in
+# numerics/ would leave stale kernels in use: drop all cached kernels whenever a
+# file with jitted code is newer than the last drop
+NUMBA_SOURCES := $(shell grep -rl --include='*.py' -e 'import numba' src/conjunct)
+
+$(VENV)/.numba-sources: $(NUMBA_SOURCES) | $(BIN)/python
+	find src -name '*.nbi' -delete -o -name '*.nbc' -delete
+	touch $@
+
+run: $(VENV)/.installed $(VENV)/.numba-sources
 	$(BIN)/conjunct run
 
-test: $(VENV)/.installed-test
+test: $(VENV)/.installed-test $(VENV)/.numba-sources
 	$(BIN)/python -m pytest -q
 
-bench: $(VENV)/.installed-test
+bench: $(VENV)/.installed-test $(VENV)/.numba-sources
 	$(BIN)/python benchmarks/run_all.py
 
 clean:
