@@ -13,6 +13,7 @@ import io
 import json
 import os
 import tempfile
+import threading
 from collections.abc import Callable, Iterator
 from pathlib import Path
 
@@ -75,13 +76,36 @@ def _netcdf_attr(value):
     return value
 
 
+def _to_netcdf(ds: xr.Dataset, path: Path) -> None:
+    """``ds.to_netcdf(path, engine="h5netcdf")`` for in-memory data, with a lock of this process.
+
+    xarray's `to_netcdf` takes its write lock from the active dask scheduler: in
+    a dask worker, or any process with a distributed Client, that is a
+    `distributed.Lock`, one round trip to the scheduler for each HDF5 operation
+    (hundreds per result file, ~300 messages/s through the scheduler while two
+    workers write). The store is opened here with the process-wide HDF5 lock
+    instead; the data are numpy arrays, written as they are stored.
+    """
+    from xarray.backends import H5NetCDFStore
+
+    try:
+        from xarray.backends.locks import HDF5_LOCK as lock
+    except ImportError:  # h5py serialises its own calls; the lock only orders xarray's
+        lock = threading.Lock()
+    store = H5NetCDFStore.open(str(path), mode="w", lock=lock)
+    try:
+        ds.dump_to_store(store)
+    finally:
+        store.close()
+
+
 def write_netcdf(path: Path, ds: xr.Dataset) -> Path:
-    """Write a Dataset as netCDF-4 (h5netcdf) atomically."""
+    """Write a Dataset (numpy-backed) as netCDF-4 (h5netcdf) atomically."""
     out = ds.copy(deep=False)
     out.attrs = {k: _netcdf_attr(v) for k, v in ds.attrs.items()}
     for name in out.variables:
         out[name].attrs = {k: _netcdf_attr(v) for k, v in ds[name].attrs.items()}
-    return _write_with(path, lambda tmp: out.to_netcdf(tmp, engine="h5netcdf"))
+    return _write_with(path, lambda tmp: _to_netcdf(out, tmp))
 
 
 def check_output_dir(outdir: Path) -> Path:
