@@ -61,6 +61,28 @@ def test_netcdf_round_trip_with_bool_and_dict_attrs(tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cycle.nc"]
 
 
+def test_netcdf_file_equals_xarray_to_netcdf(tmp_path):
+    """write_netcdf opens the store itself (a process lock instead of a scheduler lock).
+
+    Reference: xarray's own ``to_netcdf(engine="h5netcdf")`` of the same Dataset —
+    2-D, string and boolean variables, a string coordinate, attributes — read back identical.
+    """
+    a = np.arange(0.0, 720.0, 90.0)
+    ds = xr.Dataset({"pressure": (("crank_angle", "x"), np.outer(1 + np.cos(np.radians(a)), np.linspace(0, 1, 5)),
+                                  {"units": "Pa"}),
+                     "status": ("case", np.array(["ok", "failed"])),
+                     "converged": ("crank_angle", a != 180.0)},
+                    coords={"crank_angle": ("crank_angle", a, {"units": "deg"}), "case": ["new", "worn"],
+                            "x": ("x", np.linspace(-5e-4, 5e-4, 5), {"units": "m"})},
+                    attrs={"title": "test", "nodes": 5})
+    ours = write_netcdf(tmp_path / "ours.nc", ds)
+    ds.to_netcdf(tmp_path / "xarray.nc", engine="h5netcdf")
+    with (xr.open_dataset(ours, engine="h5netcdf") as back,
+          xr.open_dataset(tmp_path / "xarray.nc", engine="h5netcdf") as ref):
+        assert back.identical(ref)
+        assert back["status"].dtype == ref["status"].dtype and back["converged"].dtype == bool
+
+
 def test_check_output_dir_creates_nothing(tmp_path):
     target = tmp_path / "results" / "case"
     assert check_output_dir(target) == target
