@@ -127,10 +127,10 @@ def test_killed_worker_point_fails_then_resume_equals_serial(client, serial, tmp
 
 
 def test_own_local_cluster_equals_serial(serial, tmp_path):
-    """`run_sweep` on the LocalCluster it starts itself (workers forked from a warmed-up, frozen heap).
+    """`run_sweep` on the LocalCluster it starts itself (workers forked from a frozen heap).
 
-    Reference: the serial sweep of the same points, bit for bit; the warm-up run
-    leaves nothing in the output directory, and this process's heap is unfrozen after.
+    Reference: the serial sweep of the same points, bit for bit; only the points'
+    files are in ``points/``, and this process's heap is unfrozen after the fork.
     """
     import gc
 

@@ -14,9 +14,8 @@ own error handling); a task whose worker dies is rescheduled by the scheduler
 on another worker, so the work is redone, and whatever was written stays.
 Worker processes are reused across points, so numba kernels (``cache=True``)
 are never loaded per point; local workers (`local_cluster`) are forked from the
-client process after it has imported the runner and run a coarse copy of the
-first point (`warm_up`), so they start with the imports done and the kernels
-loaded.
+client process after it has imported the runner, so they start with the
+imports done.
 """
 
 from __future__ import annotations
@@ -24,7 +23,6 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
-import math
 import traceback
 import uuid
 import warnings
@@ -38,7 +36,7 @@ from conjunct.errors import InputError
 from conjunct.sweeps.spec import SweepPoint
 
 __all__ = ["PointResult", "point_curves", "run_point", "point_paths", "is_finished", "pending",
-           "run_serial", "run_dask", "connect", "local_cluster", "warm_up"]
+           "run_serial", "run_dask", "connect", "local_cluster"]
 
 #: attributes of a point file that identify the point
 ATTR_ID, ATTR_CASE, ATTR_OVERRIDES = "sweep_point_id", "sweep_case", "sweep_overrides"
@@ -209,29 +207,6 @@ def connect(scheduler: str, timeout: float = 10.0):
                          str(exc).splitlines()[0] if str(exc) else "") from None
 
 
-#: solver settings of the warm-up run: the code paths of a point, at ~1 % of its cost
-WARM_UP_SOLVER = {"nodes": 24, "crank_step": math.radians(2.0), "warmup": 0.0}
-
-
-def warm_up(point: SweepPoint, summary: Callable | None = cycle_summary) -> None:
-    """Run a coarse copy of ``point`` (default runner) through `run_point` in a scratch directory.
-
-    Loads in this process what a first point would: the numba kernels from
-    their cache, numba's lazily imported typing registries, the unit registry,
-    the netCDF writer (~0.5 s alone; ~1 s in each of two workers doing it at
-    once). Best effort: nothing is kept and errors are ignored (the point
-    itself reports them).
-    """
-    import tempfile
-
-    with contextlib.suppress(Exception), tempfile.TemporaryDirectory() as tmp:
-        case = point.case
-        case = dataclasses.replace(case, solver=dataclasses.replace(case.solver, **WARM_UP_SOLVER))
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore")
-            run_point(dataclasses.replace(point, id="warm-up", case=case), Path(tmp), None, summary)
-
-
 def _import_for_workers(runner: Callable | None) -> None:
     """Import, before the workers are forked from this process, what every point needs.
 
@@ -248,17 +223,16 @@ def _import_for_workers(runner: Callable | None) -> None:
 
 
 @contextlib.contextmanager
-def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_point: SweepPoint | None = None,
-                  summary: Callable | None = cycle_summary):
+def local_cluster(workers: int = 2, *, runner: Callable | None = None):
     """A `distributed.Client` of a new `LocalCluster` of ``workers`` processes, one thread each.
 
     The workers are forked from this process after it has imported the
-    runner's modules (`_import_for_workers`) and, given ``warm_up_point``, run
-    a coarse copy of it (`warm_up`, default runner only), so that they start
-    with the kernels loaded: once here instead of once per worker, and the
-    workers' first points run at full speed. The objects that exist at the fork
-    are frozen (`gc.freeze`) meanwhile, so that the workers' collector does not
-    traverse (and copy) the inherited heap. The cluster is shut down on leaving.
+    runner's modules (`_import_for_workers`), with the objects that exist at
+    the fork frozen (`gc.freeze`), so that the workers' collector does not
+    traverse (and copy) the inherited heap: a forked child's first cycle took
+    0.9–1.05 s instead of 0.6 s without. Each worker loads the numba kernels
+    from their cache with its first point, in parallel (measured: faster than
+    loading them here once before the fork). Shut down on leaving the block.
     """
     import gc
     import logging
@@ -267,8 +241,6 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None, warm_up_p
     from dask.distributed import Client, LocalCluster
 
     _import_for_workers(runner)
-    if warm_up_point is not None and runner is None:
-        warm_up(warm_up_point, summary)
     # the workers' statistical profiler samples the running task every 10 ms, and the
     # monitors (event-loop ticks every 20 ms, memory every 100 ms, system every 500 ms,
     # stealing every 100 ms) cost ~8 % of a core in all, taken from the points: sampled
@@ -327,8 +299,7 @@ def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2
         if client is None and scheduler:
             client = stack.enter_context(contextlib.closing(connect(scheduler)))
         elif client is None:
-            client = stack.enter_context(local_cluster(workers, runner=runner, summary=summary,
-                                                       warm_up_point=points[0] if points else None))
+            client = stack.enter_context(local_cluster(workers, runner=runner))
         results = []
         run = uuid.uuid4().hex[:8]  # fresh keys: a scheduler remembers the outcome of an old key
         futures = {client.submit(run_point, p, points_dir, runner, summary, key=f"conjunct-point-{p.id}-{run}",
