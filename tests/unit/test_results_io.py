@@ -83,6 +83,15 @@ def test_netcdf_file_equals_xarray_to_netcdf(tmp_path):
         assert back["status"].dtype == ref["status"].dtype and back["converged"].dtype == bool
 
 
+def test_netcdf_of_dask_backed_data(tmp_path):
+    """Chunked (dask) variables are computed and written, equal to the numpy original."""
+    pytest.importorskip("dask.array")
+    ds = xr.Dataset({"p": (("t", "x"), np.arange(24.0).reshape(6, 4))}, coords={"t": np.arange(6.0)})
+    path = write_netcdf(tmp_path / "chunked.nc", ds.chunk({"t": 2}))
+    with xr.open_dataset(path, engine="h5netcdf") as back:
+        assert back.load().identical(ds)
+
+
 def test_check_output_dir_creates_nothing(tmp_path):
     target = tmp_path / "results" / "case"
     assert check_output_dir(target) == target

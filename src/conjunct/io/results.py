@@ -84,8 +84,12 @@ def _to_netcdf(ds: xr.Dataset, path: Path) -> None:
     `distributed.Lock`, one round trip to the scheduler for each HDF5 operation
     (hundreds per result file, ~300 messages/s through the scheduler while two
     workers write). The store is opened here with the process-wide HDF5 lock
-    instead; the data are numpy arrays, written as they are stored.
+    instead; numpy data are written as they are stored. Dask-backed data go
+    through `to_netcdf` (whose writer computes them).
     """
+    if any(v.chunks is not None for v in ds.variables.values()):
+        ds.to_netcdf(path, engine="h5netcdf")
+        return
     from xarray.backends import H5NetCDFStore
 
     try:
@@ -100,7 +104,7 @@ def _to_netcdf(ds: xr.Dataset, path: Path) -> None:
 
 
 def write_netcdf(path: Path, ds: xr.Dataset) -> Path:
-    """Write a Dataset (numpy-backed) as netCDF-4 (h5netcdf) atomically."""
+    """Write a Dataset as netCDF-4 (h5netcdf) atomically."""
     out = ds.copy(deep=False)
     out.attrs = {k: _netcdf_attr(v) for k, v in ds.attrs.items()}
     for name in out.variables:
