@@ -70,3 +70,26 @@ def test_convert_for_display():
     assert convert(1.49e-5, "m", "um") == pytest.approx(14.9, rel=1e-15)
     assert convert(2500.0, "Pa", "kPa") == pytest.approx(2.5, rel=1e-15)
     assert convert(3.0, "1", "1") == 3.0
+
+
+def test_a_damaged_unit_cache_falls_back_to_parsing(tmp_path):
+    """pint writes its definition cache in place: a file cut short must not break conjunct.
+
+    Reference: 2000 rpm = 2000·2π/60 rad/s, in a fresh process whose cache files
+    (in ``XDG_CACHE_HOME``) were first written and then truncated to half.
+    """
+    import os
+    import subprocess
+    import sys
+
+    code = "from conjunct.io.units import to_si; print(repr(to_si('2000 rpm', 'rad/s', 'engine.speed')))"
+    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
+    first = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert first.returncode == 0, first.stderr
+    cached = [p for p in tmp_path.rglob("*.pickle")]
+    assert cached, "pint wrote no cache here"
+    for p in cached:
+        p.write_bytes(p.read_bytes()[: p.stat().st_size // 2])
+    again = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+    assert again.returncode == 0, again.stderr
+    assert float(again.stdout) == pytest.approx(2000 * 2 * math.pi / 60, rel=1e-15)

@@ -37,14 +37,15 @@ def registry():
 
     pint's parsed unit definitions are cached on disk (``cache_folder=":auto:"``,
     the user cache directory), which makes creating the registry ~5x faster
-    (0.15 s -> 0.03 s, paid by every command); without a usable cache
-    directory the definitions are parsed as usual.
+    (0.15 s -> 0.03 s, paid by every command). pint writes that cache in place,
+    so a file cut short (a killed process, two writers) or an unusable
+    directory is possible: then the definitions are parsed as usual.
     """
     import pint
 
     try:
         return pint.UnitRegistry(cache_folder=":auto:")
-    except OSError:
+    except Exception:  # any failure of the cache, not of the definitions
         return pint.UnitRegistry()
 
 
