@@ -139,3 +139,21 @@ def test_own_local_cluster_equals_serial(serial, tmp_path):
     assert_identical(run, serial)
     assert sorted(p.name for p in (tmp_path / "points").iterdir()) == sorted(f"{p.id}.nc" for p in run.points)
     assert gc.get_freeze_count() == 0
+
+
+def test_local_cluster_forks_workers_from_a_frozen_heap():
+    """The workers inherit the frozen objects (their collector skips them); this process is unfrozen.
+
+    Reference: `gc.get_freeze_count` — positive in every worker (the objects
+    that existed at the fork), 0 here before and after.
+    """
+    import gc
+
+    from conjunct.sweeps.executors import local_cluster
+
+    assert gc.get_freeze_count() == 0
+    with local_cluster(2) as client:
+        assert gc.get_freeze_count() == 0
+        counts = client.run(gc.get_freeze_count)
+    assert len(counts) == 2 and all(n > 10_000 for n in counts.values()), counts
+    assert gc.get_freeze_count() == 0

@@ -83,6 +83,18 @@ def test_netcdf_file_equals_xarray_to_netcdf(tmp_path):
         assert back["status"].dtype == ref["status"].dtype and back["converged"].dtype == bool
 
 
+def test_netcdf_keeps_unlimited_dimensions(tmp_path):
+    """``ds.encoding["unlimited_dims"]`` makes that dimension unlimited, as in xarray's to_netcdf."""
+    ds = xr.Dataset({"p": ("t", np.arange(4.0))}, coords={"t": np.arange(4.0)})
+    ds.encoding["unlimited_dims"] = {"t"}
+    path = write_netcdf(tmp_path / "u.nc", ds)
+    with xr.open_dataset(path, engine="h5netcdf") as back:
+        assert back.encoding["unlimited_dims"] == {"t"}
+    plain = write_netcdf(tmp_path / "fixed.nc", xr.Dataset({"p": ("t", np.arange(4.0))}))
+    with xr.open_dataset(plain, engine="h5netcdf") as back:
+        assert not back.encoding.get("unlimited_dims")
+
+
 def test_netcdf_of_dask_backed_data(tmp_path):
     """Chunked (dask) variables are computed and written, equal to the numpy original."""
     pytest.importorskip("dask.array")

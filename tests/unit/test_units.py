@@ -72,24 +72,35 @@ def test_convert_for_display():
     assert convert(3.0, "1", "1") == 3.0
 
 
-def test_a_damaged_unit_cache_falls_back_to_parsing(tmp_path):
+def test_a_damaged_unit_cache_is_rebuilt(tmp_path):
     """pint writes its definition cache in place: a file cut short must not break conjunct.
 
-    Reference: 2000 rpm = 2000·2π/60 rad/s, in a fresh process whose cache files
-    (in ``XDG_CACHE_HOME``) were first written and then truncated to half.
+    Reference: 2000 rpm = 2000·2π/60 rad/s, in fresh processes with the cache in
+    ``$CONJUNCT_CACHE_DIR/pint``: written by the first, cut to half, then removed
+    and written again whole by the next (the third loads it).
     """
     import os
+    import pickle
     import subprocess
     import sys
 
     code = "from conjunct.io.units import to_si; print(repr(to_si('2000 rpm', 'rad/s', 'engine.speed')))"
-    env = {**os.environ, "XDG_CACHE_HOME": str(tmp_path)}
-    first = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
-    assert first.returncode == 0, first.stderr
-    cached = [p for p in tmp_path.rglob("*.pickle")]
-    assert cached, "pint wrote no cache here"
+    env = {**os.environ, "CONJUNCT_CACHE_DIR": str(tmp_path)}
+
+    def run():
+        proc = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
+        assert proc.returncode == 0 and proc.stderr == "", proc.stderr
+        assert float(proc.stdout) == pytest.approx(2000 * 2 * math.pi / 60, rel=1e-15)
+
+    run()
+    cached = sorted((tmp_path / "pint").glob("*.pickle"))
+    assert cached, "no unit cache was written"
     for p in cached:
         p.write_bytes(p.read_bytes()[: p.stat().st_size // 2])
-    again = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=120)
-    assert again.returncode == 0, again.stderr
-    assert float(again.stdout) == pytest.approx(2000 * 2 * math.pi / 60, rel=1e-15)
+    run()
+    rebuilt = sorted((tmp_path / "pint").glob("*.pickle"))
+    assert [p.name for p in rebuilt] == [p.name for p in cached]
+    for p in rebuilt:  # whole again: each loads (a cut-short pickle raises)
+        with p.open("rb") as f:
+            pickle.load(f)
+    run()

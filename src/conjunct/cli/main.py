@@ -82,7 +82,10 @@ def exit_program(code: int) -> None:
 
     After a cycle the interpreter's finalisation spends ~0.4 s in the cyclic
     collector traversing numba's and xarray's object graphs; frozen objects are
-    skipped (their memory is returned to the system with the process).
+    skipped (their memory is returned to the system with the process). So
+    ``__del__`` of objects in reference cycles does not run at exit: every
+    output is written and closed explicitly before (`conjunct.io.results`);
+    ``atexit`` handlers and `weakref.finalize` still run.
     """
     gc.freeze()
     sys.exit(code)

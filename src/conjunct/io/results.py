@@ -84,8 +84,11 @@ def _to_netcdf(ds: xr.Dataset, path: Path) -> None:
     `distributed.Lock`, one round trip to the scheduler for each HDF5 operation
     (hundreds per result file, ~300 messages/s through the scheduler while two
     workers write). The store is opened here with the process-wide HDF5 lock
-    instead; numpy data are written as they are stored. Dask-backed data go
-    through `to_netcdf` (whose writer computes them).
+    instead; numpy data are written as they are stored (unlimited dimensions
+    from ``ds.encoding``, as `to_netcdf` does). Dask-backed data go through
+    `to_netcdf` (whose writer computes them). xarray's checks of names and
+    attributes are not repeated: conjunct's results have string names and
+    netCDF-ready attributes (`_netcdf_attr`).
     """
     if any(v.chunks is not None for v in ds.variables.values()):
         ds.to_netcdf(path, engine="h5netcdf")
@@ -98,7 +101,7 @@ def _to_netcdf(ds: xr.Dataset, path: Path) -> None:
         lock = threading.Lock()
     store = H5NetCDFStore.open(str(path), mode="w", lock=lock)
     try:
-        ds.dump_to_store(store)
+        ds.dump_to_store(store, unlimited_dims=ds.encoding.get("unlimited_dims"))
     finally:
         store.close()
 

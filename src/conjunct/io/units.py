@@ -10,11 +10,14 @@ from __future__ import annotations
 
 import functools
 import math
+import os
+import shutil
 from decimal import Decimal
+from pathlib import Path
 
 from conjunct.errors import InputError
 
-__all__ = ["registry", "to_si", "convert", "describe"]
+__all__ = ["registry", "unit_cache_folder", "to_si", "convert", "describe"]
 
 #: SI unit -> what a user should have given (used in error messages).
 _KIND = {
@@ -31,22 +34,41 @@ _KIND = {
 }
 
 
+def unit_cache_folder() -> Path | None:
+    """Where conjunct keeps pint's parsed unit definitions (None: no cache).
+
+    ``$CONJUNCT_CACHE_DIR/pint`` if that variable is set, otherwise ``pint`` in
+    conjunct's user cache directory (platformdirs, e.g. ``~/.cache/conjunct``).
+    """
+    root = os.environ.get("CONJUNCT_CACHE_DIR")
+    if root:
+        return Path(root) / "pint"
+    try:
+        import platformdirs
+    except ImportError:
+        return None
+    return platformdirs.user_cache_path("conjunct") / "pint"
+
+
 @functools.cache
 def registry():
     """The one pint UnitRegistry of conjunct (created on first use).
 
-    pint's parsed unit definitions are cached on disk (``cache_folder=":auto:"``,
-    the user cache directory), which makes creating the registry ~5x faster
-    (0.15 s -> 0.03 s, paid by every command). pint writes that cache in place,
-    so a file cut short (a killed process, two writers) or an unusable
-    directory is possible: then the definitions are parsed as usual.
+    pint's parsed unit definitions are cached on disk (`unit_cache_folder`),
+    which makes creating the registry ~5x faster (0.15 s -> 0.03 s, paid by
+    every command). pint writes the cache in place, so a file can be cut short
+    (a killed process, two writers): a cache that fails is removed and built
+    again once; if that fails too, the definitions are parsed without a cache.
     """
     import pint
 
-    try:
-        return pint.UnitRegistry(cache_folder=":auto:")
-    except Exception:  # any failure of the cache, not of the definitions
-        return pint.UnitRegistry()
+    folder = unit_cache_folder()
+    for _attempt in range(2 if folder is not None else 0):
+        try:
+            return pint.UnitRegistry(cache_folder=folder)
+        except Exception:  # a failure of the cache, not of the definitions (parsed below without it)
+            shutil.rmtree(folder, ignore_errors=True)
+    return pint.UnitRegistry()
 
 
 def describe(unit: str) -> str:

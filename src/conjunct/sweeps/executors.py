@@ -252,15 +252,16 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None):
               "distributed.admin.system-monitor.interval": "5s",
               "distributed.scheduler.work-stealing-interval": "500ms",
               "distributed.worker.multiprocessing-method": "fork"}
-    ours = gc.get_freeze_count() == 0  # a caller's own frozen objects stay frozen
-    gc.freeze()
+    freeze = gc.get_freeze_count() == 0  # a caller who froze objects keeps exactly those frozen
+    if freeze:
+        gc.freeze()
     try:
         with dask.config.set(config), warnings.catch_warnings():
             warnings.filterwarnings("ignore", message="Port .* is already in use")
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                    dashboard_address=None, silence_logs=logging.ERROR)
     finally:
-        if ours:
+        if freeze:
             gc.unfreeze()
     try:
         with Client(cluster) as client:
