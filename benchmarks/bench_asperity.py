@@ -19,17 +19,10 @@ import time
 
 import numpy as np
 
+from _timing import best_of
+
 TARGET_S = 1.0
 N = 1_000_000
-
-
-def _best(func, repeat=3):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        func()
-        times.append(time.perf_counter() - t0)
-    return min(times)
 
 
 def main() -> int:
@@ -48,10 +41,10 @@ def main() -> int:
         t0 = time.perf_counter()
         asp.contact(approach, model, elastoplastic=ep)
         results["cold_s"][name] = time.perf_counter() - t0
-        results["warm_s"][name] = _best(lambda: asp.contact(approach, model, elastoplastic=ep))
+        results["warm_s"][name] = best_of(lambda: asp.contact(approach, model, elastoplastic=ep), 3)
     maugis.md_curve.cache_clear()
-    results["md_curve_solve_s"] = _best(lambda: (maugis.md_curve.cache_clear(), maugis.md_curve(0.2314)))
-    results["md_pull_off_s"] = _best(lambda: (maugis.md_curve.cache_clear(), maugis.md_pull_off(0.2314)))
+    results["md_curve_solve_s"] = best_of(lambda: (maugis.md_curve.cache_clear(), maugis.md_curve(0.2314)), 3)
+    results["md_pull_off_s"] = best_of(lambda: (maugis.md_curve.cache_clear(), maugis.md_pull_off(0.2314)), 3)
 
     out = pathlib.Path(__file__).parent / "results" / "asperity.json"
     out.parent.mkdir(exist_ok=True)

@@ -16,6 +16,8 @@ import time
 
 import numpy as np
 
+from _timing import best_of
+
 from conjunct import HardSphereFluid
 from conjunct.physics.films.fmt_reference import feos_available, feos_solvation_pressure
 
@@ -24,22 +26,13 @@ GAPS = np.linspace(0.5 * SIGMA, 8 * SIGMA, 300)
 TARGETS = {"single_s": 0.5, "binary_s": 2.0, "speedup_vs_feos": 20.0}
 
 
-def best_of(n, fn):
-    times = []
-    for _ in range(n):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
 def main() -> int:
     t0 = time.perf_counter()
     HardSphereFluid([SIGMA], [0.4]).between_walls(GAPS)  # warm-up: numba cache load / compile
     first_call = time.perf_counter() - t0
-    single = best_of(3, lambda: HardSphereFluid([SIGMA], [0.4]).between_walls(GAPS))
-    binary = best_of(3, lambda: HardSphereFluid([0.5 * SIGMA, SIGMA], [0.2, 0.2],
-                                                wall_adsorption=[10.0, 0.1]).between_walls(GAPS))
+    single = best_of(lambda: HardSphereFluid([SIGMA], [0.4]).between_walls(GAPS), 3)
+    binary = best_of(lambda: HardSphereFluid([0.5 * SIGMA, SIGMA], [0.2, 0.2],
+                                             wall_adsorption=[10.0, 0.1]).between_walls(GAPS), 3)
     result = {"gaps": GAPS.size, "range_sigma": [0.5, 8.0], "first_call_s": first_call,
               "single_s": single, "binary_s": binary}
     ok = single < TARGETS["single_s"] and binary < TARGETS["binary_s"]

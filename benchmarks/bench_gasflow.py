@@ -19,16 +19,9 @@ import time
 
 import numpy as np
 
+from _timing import best_of_with_result
+
 TARGET_S = 0.2
-
-
-def _best(func, repeat=5):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        out = func()
-        times.append(time.perf_counter() - t0)
-    return min(times), out
 
 
 def main() -> int:
@@ -40,11 +33,11 @@ def main() -> int:
     t0 = time.perf_counter()
     ring_pack_flow(angle, pressure, 7500.0, pack)
     cold = time.perf_counter() - t0
-    warm, ds = _best(lambda: ring_pack_flow(angle, pressure, 7500.0, pack))
+    warm, ds = best_of_with_result(lambda: ring_pack_flow(angle, pressure, 7500.0, pack), 5)
     cycles = int(ds.attrs["cycles_to_periodicity"])
     rng = np.random.default_rng(0)
     p_up, p_down = rng.uniform(5e4, 6e6, 10**6), rng.uniform(5e4, 6e6, 10**6)
-    orifice_s, _ = _best(lambda: orifice_mass_flow(p_up, p_down, 393.15, 2.5e-8), repeat=3)
+    orifice_s, _ = best_of_with_result(lambda: orifice_mass_flow(p_up, p_down, 393.15, 2.5e-8), 3)
     results = {
         "case": "crf450-table-3.1, wiebe-crf450-7500rpm, 0.25 deg output, max step 0.05 deg, tolerance 1e-6",
         "output_angles": int(angle.size),

@@ -15,6 +15,8 @@ import time
 import numba
 import numpy as np
 
+from _timing import best_of
+
 from conjunct.physics import combustion
 from conjunct.physics.mixed import greenwood_tripp, greenwood_tripp_interp, greenwood_tripp_table
 
@@ -30,21 +32,12 @@ def _sum_lookups(lam, lam0, dlam, logs):
     return total
 
 
-def best_of(fn, repeat=5):
-    times = []
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        fn()
-        times.append(time.perf_counter() - t0)
-    return min(times)
-
-
 def main() -> int:
     lam = np.random.default_rng(0).uniform(-1.0, 6.0, 200_000)
-    exact_s = best_of(lambda: greenwood_tripp(2.5, lam))
+    exact_s = best_of(lambda: greenwood_tripp(2.5, lam), 5)
     table = greenwood_tripp_table(2.5)
     _sum_lookups(lam[:10], *table)  # compile / load cache
-    lookup_s = best_of(lambda: _sum_lookups(lam, *table))
+    lookup_s = best_of(lambda: _sum_lookups(lam, *table), 5)
     traces = {}
     for name in combustion.builtin_trace_names():
         combustion._computed_trace.cache_clear()

@@ -63,11 +63,12 @@ def registry():
     import pint
 
     folder = unit_cache_folder()
-    for _attempt in range(2 if folder is not None else 0):
-        try:
-            return pint.UnitRegistry(cache_folder=folder)
-        except Exception:  # a failure of the cache, not of the definitions (parsed below without it)
-            shutil.rmtree(folder, ignore_errors=True)
+    if folder is not None:
+        for _attempt in ("cached", "cache rebuilt"):
+            try:
+                return pint.UnitRegistry(cache_folder=folder)
+            except Exception:  # a failure of the cache, not of the definitions (parsed below without it)
+                shutil.rmtree(folder, ignore_errors=True)
     return pint.UnitRegistry()
 
 

@@ -1,0 +1,21 @@
+"""Timing helpers shared by the benchmark scripts (not a benchmark: run_all runs ``bench_*.py``)."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+
+def best_of_with_result(fn: Callable[[], object], repeat: int) -> tuple[float, object]:
+    """Shortest wall time of ``repeat`` calls of ``fn`` (s), and the last call's result."""
+    times, out = [], None
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), out
+
+
+def best_of(fn: Callable[[], object], repeat: int) -> float:
+    """Shortest wall time of ``repeat`` calls of ``fn`` (s)."""
+    return best_of_with_result(fn, repeat)[0]
