@@ -6,11 +6,15 @@ same solver with the rig's motion and load (`conjunct.cases.reciprocator`).
 Couples the slider–crank kinematics, the gas loading of the ring (eq. 2.21),
 the transient Elrod line contact with load balance and deflection
 (`conjunct.physics.hydro.transient`) and the mixed friction model
-(eq. 2.11–2.16), and returns the cycle as an `xarray.Dataset`.
+(eq. 2.11–2.16), and returns the cycle as an `xarray.Dataset`. The asperity
+load and boundary friction come from the case's ``[friction]`` model: the
+Greenwood–Tripp table of ``[surface]`` (default) or the multi-scale
+rough-surface table of thesis ch. 9 (`multiscale_surface`).
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 import warnings
@@ -20,6 +24,7 @@ import xarray as xr
 
 from conjunct.cases.metadata import result_attrs
 from conjunct.cases.summary import cycle_summary
+from conjunct.errors import InputError
 from conjunct.params import Case
 from conjunct.physics.elastic.line import line_influence_matrix
 from conjunct.physics.hydro.transient import march_line_contact
@@ -28,7 +33,7 @@ from conjunct.physics.mixed.friction import viscous_shear_stress
 from conjunct.physics.mixed.greenwood_tripp import greenwood_tripp_asperity_table
 
 __all__ = ["run_cycle", "cycle_summary", "ring_boundary_conditions", "second_land_flow", "asperity_table",
-           "mixed_friction", "cavitation_measures"]
+           "multiscale_surface", "solvation_law", "mixed_friction", "boundary_friction_parts", "cavitation_measures"]
 
 
 def second_land_flow(case: Case):
@@ -98,16 +103,74 @@ def ring_boundary_conditions(case: Case, crank_angle_deg, gas_flow=None):
     }
 
 
-def asperity_table(case: Case):
+def asperity_table(case: Case, *, load_balance: bool = False):
     """The asperity table of the case's surface against the local film thickness (m).
 
-    Greenwood–Tripp (thesis eq. 2.13–2.14) from ``case.surface``: the one
-    source of the asperity load in the load balance and of the real area
-    and boundary shear in the friction.
+    ``case.friction.model``: ``"greenwood-tripp"`` — Greenwood–Tripp (thesis
+    eq. 2.13–2.14) from ``case.surface``; ``"multiscale"`` — the multi-scale
+    fractal table of `multiscale_surface` (thesis §9.6). That table is the one
+    source of the asperity load in the load balance and of the real area and
+    boundary shear in the friction, except with ``friction.coupling =
+    "post-process"``: then the load balance (``load_balance=True``) takes the
+    Greenwood–Tripp table of ``case.surface`` and only the friction is
+    recomputed with the multi-scale table on that film (the thesis's procedure).
     """
+    f = case.friction
+    if f.multiscale and not (load_balance and f.coupling == "post-process"):
+        return multiscale_surface(case).table()
     s = case.surface
     return greenwood_tripp_asperity_table(s.roughness, s.asperity_density_radius_sigma, s.sigma_over_beta,
                                           s.modulus, s.eyring_stress, s.boundary_friction_coefficient)
+
+
+@functools.cache
+def solvation_law(name: str):
+    """The solvation law of ``friction.solvation``: None, a Chan & Horn set name, or the shipped `HardSphereFluid`.
+
+    Cached: a fluid solves its OZ–PY equations once per process.
+    """
+    from conjunct.data.sets import fluid_names, fluid_set
+
+    if name == "none":
+        return None
+    if name not in fluid_names():
+        return name  # a Chan & Horn set of eq. 7.12, which ThinFilm reads by name
+    from conjunct.physics.films import HardSphereFluid
+
+    values = fluid_set(name)
+    values.pop("source", None)
+    return HardSphereFluid(values.pop("diameters"), values.pop("packing_fractions"), **values)
+
+
+@functools.lru_cache(maxsize=8)
+def _multiscale(friction, modulus: float):
+    from conjunct.params.friction import FRACTAL_GAMMA, FRACTAL_RESOLUTION, FRACTAL_RIDGES, FRACTAL_SEED, TABLE_POINTS
+    from conjunct.physics.mixed.multiscale import MultiscaleSurface
+    from conjunct.physics.surfaces import FractalSurface
+
+    surface = FractalSurface(friction.fractal_dimension, friction.fractal_roughness, length=friction.length,
+                             cutoff=friction.cutoff, gamma=FRACTAL_GAMMA, ridges=FRACTAL_RIDGES, seed=FRACTAL_SEED)
+    try:
+        model = MultiscaleSurface(surface, friction.asperity(modulus), model=friction.asperity_model,
+                                  elastoplastic=friction.elastoplastic, solvation=solvation_law(friction.solvation),
+                                  solvation_cutoff=friction.solvation_cutoff, resolution=FRACTAL_RESOLUTION,
+                                  points=TABLE_POINTS)
+        model.table()
+    except InputError as exc:  # the physics names its argument; the case file names the key
+        key = {"model": "asperity_model", "min_thickness": "solvation_cutoff"}.get(exc.parameter, exc.parameter)
+        raise InputError(f"friction.{key}", exc.value, exc.expected) from None
+    return model
+
+
+def multiscale_surface(case: Case):
+    """The `MultiscaleSurface` of the case's ``[friction]`` section (islands with E* = ``surface.modulus``).
+
+    The Weierstrass–Mandelbrot surface of ``friction`` (D, G, L, L_s; γ = 1.5,
+    M = 10, seed 1, 512² grid: `conjunct.params.friction`), the island material
+    of ``friction`` and the film of ``friction.solvation``. Built once per
+    distinct section in a process (cached), table included.
+    """
+    return _multiscale(case.friction, float(case.surface.modulus))
 
 
 def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asperity=None):
@@ -140,6 +203,28 @@ def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asper
     viscous = np.trapezoid(tau_v, x, axis=1)
     boundary = np.trapezoid(tau_b, x, axis=1)
     return viscous, boundary, tau_v + tau_b
+
+
+def boundary_friction_parts(x, film, sliding_velocity, asperity):
+    """Boundary friction per unit circumference (N/m) of each named part of the table's shear, and the real area.
+
+    τ_b of each part (``asperity.shear_parts``: ``"boundary"`` for
+    Greenwood–Tripp; ``"adhesion"``, ``"ploughing"``, ``"thin_film"`` for the
+    multi-scale model) acts in the direction of U = −u like the total (eq. 2.13,
+    eq. 9.14); the parts sum to the boundary friction of `mixed_friction`.
+
+    Parameters: ``x`` (n,) m; ``film`` (nt, n) m; ``sliding_velocity`` u (nt,) m/s;
+    ``asperity`` the `AsperityTable`.
+
+    Returns
+    -------
+    (parts, shear, area) : dict of (nt,), (nt, n), (nt, n)
+        force of each part along +x (N/m), total boundary shear stress on the
+        ring along +x (Pa) and real-area fraction A_r/A (1).
+    """
+    sign = np.sign(-np.asarray(sliding_velocity, float))[:, None]
+    parts = {name: np.trapezoid(asperity.shear_at(film, name) * sign, x, axis=1) for name in asperity.shear_parts}
+    return parts, asperity.shear_at(film) * sign, asperity.area_ratio_at(film)
 
 
 def cavitation_measures(x, theta, pressure, u_mean):
@@ -196,11 +281,14 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
     gas_flow = second_land_flow(case)
     bc = ring_boundary_conditions(case, angles, gas_flow)
     influence = line_influence_matrix(x, case.surface.modulus) if solver.deflection else None
-    asperity = asperity_table(case)
+    t_table = time.perf_counter()
+    asperity = asperity_table(case)  # the friction's (and, unless post-processing, the load balance's)
+    load_table = asperity_table(case, load_balance=True)
     t_solve = time.perf_counter()
+    table_time = t_solve - t_table
     res = march_line_contact(
         x, hs, times, bc["u_mean"], bc["ring_load"], bc["p_upper"], bc["p_lower"], lub,
-        cavitation=solver.cavitation, influence=influence, asperity=asperity,
+        cavitation=solver.cavitation, influence=influence, asperity=load_table,
         tolerance=solver.tolerance, load_tolerance=solver.load_tolerance,
         max_iterations=solver.max_iterations, h0_initial=2.0 * case.surface.roughness,
         record_from=n_warm, progress=progress)
@@ -219,8 +307,17 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
         # no cavitation condition: the film is full everywhere, also where p < p_c
         theta = np.maximum(theta, 1.0)
     visc, bound, shear = mixed_friction(case, x, res.film, res.pressure, theta, bc["sliding_velocity"], asperity)
+    parts, tau_b, real_area = boundary_friction_parts(x, res.film, bc["sliding_velocity"], asperity)
     length = case.contact_length
     f_v, f_b = visc * length, bound * length
+    fric = case.friction
+    part_names = {"adhesion": "adhesion (tau_a A_r)", "ploughing": "ploughing (eq. 6.31)",
+                  "thin_film": "thin-film (solvation, Eyring eq. 8.25) shear"}
+    model_attrs = {"friction_model": fric.model,
+                   "friction_coupling": fric.coupling if fric.multiscale else "load-balance",
+                   "load_balance_model": load_table.model, "asperity_table_time_s": table_time}
+    if fric.multiscale:
+        model_attrs |= multiscale_surface(case).attrs | {"friction_model": fric.model}
     friction = f_v + f_b
     cav_len, inlet_len = cavitation_measures(x, theta, res.pressure, bc["u_mean"])
     total_load = bc["ring_load"] * length
@@ -256,10 +353,16 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
             "shear_stress": var(xx, shear, "Pa", "total shear stress on the ring (+x)"),
             "friction_viscous": var(ca, f_v, "N", "viscous friction on the whole ring (+x)"),
             "friction_boundary": var(ca, f_b, "N", "boundary friction on the whole ring (+x)"),
+            **({f"friction_{name}": var(ca, force * length, "N", f"boundary friction, {part_names.get(name, name)} "
+                                        "part, on the whole ring (+x)")
+                for name, force in parts.items()} if len(parts) > 1 else {}),
+            "boundary_shear_stress": var(xx, tau_b, "Pa", "boundary (asperity) shear stress on the ring (+x)"),
+            "real_area_fraction": var(xx, real_area, "1", "real (asperity) contact area / nominal area"),
             "friction": var(ca, friction, "N", "total friction on the whole ring (+x)"),
             "friction_coefficient": var(ca, np.abs(friction) / total_load, "1", "friction coefficient |f|/W"),
             "power_loss": var(ca, np.abs(friction * bc["sliding_velocity"]), "W", "friction power loss of the ring"),
-            "asperity_load": var(ca, res.asperity_load * length, "N", "load carried by asperities (whole ring)"),
+            "asperity_load": var(ca, res.asperity_load * length, "N", "load carried by asperities (whole ring; "
+                                 "the load balance's asperity model)"),
             "load_error": var(ca, res.load_error, "1", "relative load-balance error"),
             "cavitation_length": var(ca, cav_len, "m", "length of the cavitated region"),
             "inlet_bubble_length": var(ca, inlet_len, "m", "cavitated length upstream of the pressure peak"),
@@ -289,6 +392,7 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
                 "blow_by_kg_per_cycle": float(gas_flow["blow_by"]),
                 "blow_by_l_per_min": float(gas_flow["blow_by_rate"]),
                 "gas_flow_cycles_to_periodicity": int(gas_flow.attrs["cycles_to_periodicity"])}),
+            **model_attrs,
             "solver_time_s": solve_time,
             "wall_time_s": time.perf_counter() - t_start,
             "converged_steps": int(converged.sum()),

@@ -12,6 +12,8 @@ from conjunct.data.sets import (
     asperity_set,
     eyring_names,
     eyring_set,
+    fluid_names,
+    fluid_set,
     lubricant_names,
     lubricant_set,
     ring_pack_names,

@@ -21,6 +21,7 @@ ring_pack  ``ringpacks.toml``          `conjunct.params.ring_pack` (``RingPack``
 trace      ``traces/<name>.toml``      `conjunct.physics.combustion.single_zone_pressure`
 solvation  ``films/solvation.toml``    `conjunct.physics.films.empirical.chan_horn_pressure`
 eyring     ``films/eyring.toml``       `conjunct.physics.films.eyring.eyring_solvation_shear`
+fluid      ``films/fluids.toml``       `conjunct.physics.films.HardSphereFluid`
 asperity   ``asperity/<name>.toml``    `conjunct.physics.asperity.Asperity`
 surface    ``surfaces.toml``           `conjunct.physics.surfaces` (``GaussianSurface``, ``FractalSurface``)
 ========== =========================== ====================================================
@@ -41,6 +42,7 @@ __all__ = [
     "trace_names", "trace_set",
     "solvation_names", "solvation_set",
     "eyring_names", "eyring_set",
+    "fluid_names", "fluid_set",
     "asperity_names", "asperity_set",
     "surface_names", "surface_set",
     "TRACE_UNITS",
@@ -153,6 +155,17 @@ def eyring_set(name: str) -> dict:
     """A shipped Eyring set of thesis eq. 8.25: ``activation_energy`` Q (J),
     ``pressure_activation_length`` Ω and ``shear_activation_length`` φ per unit area (m), ``source``."""
     return _entry("films/eyring.toml", "eyring set", name)
+
+
+def fluid_names() -> list[str]:
+    """Names of the shipped hard-sphere fluids (``films/fluids.toml``)."""
+    return sorted(_read("films/fluids.toml"))
+
+
+def fluid_set(name: str) -> dict:
+    """A shipped hard-sphere fluid of thesis ch. 8: the ``HardSphereFluid`` arguments ``diameters`` (m),
+    ``packing_fractions``, ``wall_adsorption`` (ε/kT), ``temperature`` (K), and ``source``."""
+    return _entry("films/fluids.toml", "fluid", name)
 
 
 def asperity_names() -> list[str]:

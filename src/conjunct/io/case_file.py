@@ -2,7 +2,7 @@
 
 Every model family is a case kind, named by the sections of its file
 (`KIND_SECTIONS`): ``[engine]`` or ``[rig]`` (the ring–liner cycle, with
-``[ring]``, ``[lubricant]``, ``[surface]``, ``[gas_flow]``, ``[solver]``),
+``[ring]``, ``[lubricant]``, ``[surface]``, ``[friction]``, ``[gas_flow]``, ``[solver]``),
 ``[asperity]`` (single asperity, with ``[study]``), ``[films]`` (hard-sphere
 films, with ``[study]``) or ``[rough_surface]`` (rough surfaces, with
 ``[material]``, ``[film]`` and ``[study]``). Every quantity is an SI number or a string with
@@ -28,8 +28,8 @@ from conjunct.errors import InputError, did_you_mean
 from conjunct.io.plausibility import check_plausible
 from conjunct.io.tables import read_pressure_trace, read_profile
 from conjunct.io.units import convert, describe, to_si
-from conjunct.params import (AsperityCase, Case, Engine, FilmsCase, Lubricant, Reciprocator, Ring, RoughSurfaceCase,
-                             SolverSettings, Surface, lubricant)
+from conjunct.params import (AsperityCase, Case, Engine, FilmsCase, FrictionModel, Lubricant, Reciprocator, Ring,
+                             RoughSurfaceCase, SolverSettings, Surface, lubricant)
 from conjunct.params.asperity import ASPERITY_UNITS
 from conjunct.params.rough_surface import FILM_UNITS, MATERIAL_UNITS, SURFACE_UNITS
 
@@ -59,6 +59,9 @@ KIND_KEYS: dict[str, dict[str, tuple[str, ...]]] = {
         "lubricant": ("preset", "name", *LUBRICANT_FIELDS, "source"),
         "surface": ("roughness", "asperity_density_radius_sigma", "sigma_over_beta", "eyring_stress",
                     "boundary_friction_coefficient", "modulus", "source"),
+        "friction": ("model", "fractal_dimension", "fractal_roughness", "length", "cutoff", "asperity_model",
+                     "elastoplastic", "work_of_adhesion", "hardness", "shear_strength", "poisson",
+                     "equilibrium_spacing", "solvation", "solvation_cutoff", "coupling"),
         "gas_flow": ("model", "ring_pack"),
         "solver": ("nodes", "crank_step", "cavitation", "deflection", "warmup", "tolerance",
                    "load_tolerance", "max_iterations"),
@@ -424,7 +427,21 @@ def _cycle_case(raw: Mapping, base_dir: Path, keys, **names) -> Case:
         with _as_written(section, table):
             parts[section] = build(table, base_dir)
     parts["ring_pack"] = _gas_flow(_section(raw, "gas_flow", required=False, keys=keys))
-    return Case(**names, **parts)
+    table = _section(raw, "friction", required=False, keys=keys)
+    with _as_written("friction", table):
+        parts["friction"] = _friction(table)
+        return Case(**names, **parts)
+
+
+def _friction(t: Mapping) -> FrictionModel:
+    """The ``[friction]`` section: every key defaulted (`FrictionModel`)."""
+    kw = _quantities(FrictionModel, "friction", t, partial=True)
+    for key in ("model", "asperity_model", "solvation", "coupling"):
+        if key in t:
+            kw[key] = _string("friction", t, key)
+    if "elastoplastic" in t:
+        kw["elastoplastic"] = _boolean("friction", t, "elastoplastic", True)
+    return FrictionModel(**kw)
 
 
 def _asperity_case(raw: Mapping, base_dir: Path, keys, **names) -> AsperityCase:
@@ -798,6 +815,8 @@ def case_to_toml(case) -> str:
     section("ring", r, ring_keys, {"coefficients": "m", "table_x": "m", "table_h": "m"})
     section("lubricant", case.lubricant, ["name", *LUBRICANT_FIELDS, "source"])
     section("surface", case.surface, KEYS["surface"])
+    if case.friction != FrictionModel():
+        section("friction", case.friction, KIND_KEYS["cycle"]["friction"])
     if case.ring_pack is not None:
         lines.extend(["", "[gas_flow]", 'model = "orifice-volume"', f"ring_pack = {_value(case.ring_pack.name)}"])
     section("solver", case.solver, KEYS["solver"])

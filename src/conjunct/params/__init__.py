@@ -10,6 +10,7 @@ from conjunct.params.asperity import AsperityCase
 from conjunct.params.case import Case
 from conjunct.params.engine import Engine
 from conjunct.params.films import FilmsCase
+from conjunct.params.friction import FrictionModel
 from conjunct.params.lubricant import Lubricant, lubricant, lubricant_names
 from conjunct.params.rig import Reciprocator
 from conjunct.params.ring import Ring
@@ -21,6 +22,6 @@ from conjunct.params.surface import Surface
 #: case kind -> its case class
 CASE_CLASSES = {cls.kind: cls for cls in (Case, AsperityCase, FilmsCase, RoughSurfaceCase)}
 
-__all__ = ["Case", "AsperityCase", "FilmsCase", "RoughSurfaceCase", "CASE_CLASSES", "Engine", "Lubricant",
+__all__ = ["Case", "AsperityCase", "FilmsCase", "RoughSurfaceCase", "CASE_CLASSES", "Engine", "FrictionModel", "Lubricant",
            "lubricant", "lubricant_names", "Reciprocator", "Ring", "RingPack", "ring_pack", "ring_pack_names",
            "SolverSettings", "Surface"]

@@ -1,4 +1,4 @@
-"""A complete ring–liner cycle case: engine or test rig, ring, lubricant, surface, solver."""
+"""A complete ring–liner cycle case: engine or test rig, ring, lubricant, surface, friction model, solver."""
 
 from __future__ import annotations
 
@@ -8,6 +8,7 @@ from typing import ClassVar
 
 from conjunct.errors import InputError
 from conjunct.params.engine import Engine
+from conjunct.params.friction import FrictionModel
 from conjunct.params.lubricant import Lubricant
 from conjunct.params.rig import Reciprocator
 from conjunct.params.ring import Ring
@@ -26,7 +27,10 @@ class Case:
     reciprocating test rig, thesis ch. 4) drives the ring. With a ``ring_pack``
     (engines only) the land below the ring and the gas behind it are at the
     second-land pressure of the orifice–volume gas-flow model (thesis ch. 3)
-    instead of fractions of the cylinder pressure.
+    instead of fractions of the cylinder pressure. ``friction`` names the model
+    of the asperity load and boundary friction (default Greenwood–Tripp from
+    ``surface``; or the multi-scale model of thesis ch. 9, whose islands take
+    E* = ``surface.modulus``).
     """
 
     kind: ClassVar[str] = "cycle"
@@ -40,6 +44,7 @@ class Case:
     description: str = ""
     rig: Reciprocator | None = None
     ring_pack: RingPack | None = None
+    friction: FrictionModel = dataclasses.field(default_factory=FrictionModel)
 
     def __post_init__(self):
         if (self.engine is None) == (self.rig is None):
@@ -47,6 +52,8 @@ class Case:
                              "exactly one of an [engine] or a [rig] section")
         if self.ring_pack is not None and self.rig is not None:
             raise InputError("gas_flow.model", "orifice-volume", "'scaled' for a rig (it has no ring pack)")
+        if self.friction.multiscale:
+            self.friction.asperity(self.surface.modulus)  # H against E* (Jackson-Green range): names friction.*
 
     @property
     def drive(self) -> Engine | Reciprocator:
