@@ -211,7 +211,10 @@ def boundary_friction_parts(x, film, sliding_velocity, asperity):
     τ_b of each part (``asperity.shear_parts``: ``"boundary"`` for
     Greenwood–Tripp; ``"adhesion"``, ``"ploughing"``, ``"thin_film"`` for the
     multi-scale model) acts in the direction of U = −u like the total (eq. 2.13,
-    eq. 9.14); the parts sum to the boundary friction of `mixed_friction`.
+    eq. 9.14). The table interpolates the logarithm of each part and of the
+    total separately, so the interpolated parts are scaled at each point by
+    τ_b/Σ_i τ_i (a change of order 1e-7) to sum exactly to the total τ_b of
+    `mixed_friction`.
 
     Parameters: ``x`` (n,) m; ``film`` (nt, n) m; ``sliding_velocity`` u (nt,) m/s;
     ``asperity`` the `AsperityTable`.
@@ -223,8 +226,12 @@ def boundary_friction_parts(x, film, sliding_velocity, asperity):
         ring along +x (Pa) and real-area fraction A_r/A (1).
     """
     sign = np.sign(-np.asarray(sliding_velocity, float))[:, None]
-    parts = {name: np.trapezoid(asperity.shear_at(film, name) * sign, x, axis=1) for name in asperity.shear_parts}
-    return parts, asperity.shear_at(film) * sign, asperity.area_ratio_at(film)
+    total = asperity.shear_at(film)
+    tau = {name: asperity.shear_at(film, name) for name in asperity.shear_parts}
+    summed = sum(tau.values(), np.zeros_like(total))
+    scale = np.divide(total, summed, out=np.zeros_like(total), where=summed > 0.0)
+    parts = {name: np.trapezoid(t * scale * sign, x, axis=1) for name, t in tau.items()}
+    return parts, total * sign, asperity.area_ratio_at(film)
 
 
 def cavitation_measures(x, theta, pressure, u_mean):

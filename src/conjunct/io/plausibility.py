@@ -75,6 +75,12 @@ def _parabolic_crown(case):
     return case.ring.crown_height if case.ring.profile == "parabolic" else None
 
 
+def _multiscale(path: str) -> Callable:
+    """A ``[friction]`` value, checked only when the cycle uses the multi-scale model."""
+    get = _get(path)
+    return lambda case: get(case) if case.friction.multiscale else None
+
+
 #: the plausible ranges, by case kind
 LIMITS = (
     Limit("cycle", "engine.speed", _mean_piston_speed, "m/s", "m/s", high=40.0, what="mean piston speed",
@@ -95,6 +101,11 @@ LIMITS = (
     Limit("cycle", "lubricant.bulk_modulus", _get("lubricant.bulk_modulus"), "Pa", "GPa", low=0.2, high=10.0),
     Limit("cycle", "surface.roughness", _get("surface.roughness"), "m", "um", low=0.001, high=20.0),
     Limit("cycle", "surface.modulus", _get("surface.modulus"), "Pa", "GPa", low=1.0, high=1000.0),
+    Limit("cycle", "friction.fractal_roughness", _multiscale("friction.fractal_roughness"), "m", "nm", high=1e3),
+    Limit("cycle", "friction.length", _multiscale("friction.length"), "m", "um", low=0.01, high=1e5),
+    Limit("cycle", "friction.hardness", _multiscale("friction.hardness"), "Pa", "GPa", low=0.01, high=100.0),
+    Limit("cycle", "friction.work_of_adhesion", _multiscale("friction.work_of_adhesion"), "J/m^2", "J/m^2",
+          high=10.0),
     Limit("asperity", "asperity.radius", _get("asperity.radius"), "m", "nm", low=0.5, high=1e6),
     Limit("asperity", "asperity.modulus", _get("asperity.modulus"), "Pa", "GPa", low=0.1, high=1000.0),
     Limit("asperity", "asperity.work_of_adhesion", _get("asperity.work_of_adhesion"), "J/m^2", "J/m^2", high=10.0),
