@@ -73,13 +73,16 @@ def plot_min_film(ds: xr.Dataset) -> Figure:
 
 
 def plot_friction(ds: xr.Dataset) -> Figure:
-    """Viscous, boundary and total friction force of the whole ring (N)."""
+    """Viscous, boundary and total friction force of the whole ring (N); the boundary parts when the model has them."""
     a = _angle(ds)
     fig = Figure(figsize=(9.0, 4.0), layout="constrained")
     ax = fig.add_subplot()
     ax.plot(a, ds["friction"].values, "-", color="0.3", lw=2.5, alpha=0.5, label="total")
     for name, label, style in (("friction_viscous", "viscous", "--"), ("friction_boundary", "boundary", ":")):
         ax.plot(a, ds[name].values, style, label=label)
+    for name in ("friction_adhesion", "friction_ploughing", "friction_thin_film"):  # multi-scale model
+        if name in ds:
+            ax.plot(a, ds[name].values, "-", lw=0.8, label="boundary: " + name.removeprefix("friction_").replace("_", "-"))
     ax.axhline(0.0, color="0.5", lw=0.5)
     ax.set(xlim=(a[0], a[-1]), xlabel="crank angle (deg)", ylabel="friction force (N)")
     ax.set_xticks(np.arange(0.0, 721.0, 90.0))
