@@ -226,15 +226,15 @@ def cycles():
 def test_mid_stroke_friction_is_viscous_in_both_models(cycles):
     # Reference: the full-film (hydrodynamic) limit. At mid-stroke the film (≥ 1 µm) is far above the
     # highest point of the surface (0.43 µm) and of the Greenwood–Tripp table's reach: no boundary
-    # friction at all, and the viscous friction of the two models within 2 % (measured 0.6 %: the film
-    # history through the dead centres differs).
+    # friction at all, and the same viscous friction in every model (measured: equal to 2e-16 — the
+    # film at mid-stroke keeps no memory of the different dead-centre films).
     for angle in (90.0, 270.0, 450.0, 630.0):
         for ds in cycles.values():
             row = ds.sel(crank_angle=angle)
             assert float(row.friction_boundary) == 0.0
             assert float(row.h_min) > 1e-6
         v = [float(ds.friction_viscous.sel(crank_angle=angle)) for ds in cycles.values()]
-        assert max(v) / min(v) < 1.02
+        assert max(v) / min(v) - 1.0 < 1e-9
 
 
 def test_load_balance_holds_at_every_step_with_the_multiscale_load(cycles):
