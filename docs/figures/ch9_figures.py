@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from conjunct.cases.engine_cycle import multiscale_surface, run_cycle  # noqa: E402
+from conjunct.cases.engine_cycle import asperity_table, multiscale_surface, run_cycle  # noqa: E402
 from conjunct.io.case_file import load_case  # noqa: E402
 
 CASE = "thesis-ch9-multiscale"
@@ -127,12 +127,16 @@ def main(out: pathlib.Path) -> None:
     near = initial.sel(crank_angle=slice(350.0, 380.0))
     angle = float(near.crank_angle[int(np.argmin(near.h_min.values))])
     fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
+    boundary_shear = {}
     for label, ds in runs.items():
         step = ds.sel(crank_angle=angle)
         x = ds.x.values * 1e3
-        viscous = step.shear_stress - step.boundary_shear_stress
+        # the boundary shear along the ring from the friction's table on the recorded film (eq. 2.13 / 9.14)
+        table = asperity_table(load_case(CASE, RUNS[label]))
+        boundary_shear[label] = table.shear_at(step.film.values) * np.sign(-float(step.sliding_velocity))
+        viscous = step.shear_stress.values - boundary_shear[label]
         axes[0].plot(x, viscous * 1e-6, STYLE[label], label=label)
-        axes[1].plot(x, step.boundary_shear_stress * 1e-6, STYLE[label], label=label)
+        axes[1].plot(x, boundary_shear[label] * 1e-6, STYLE[label], label=label)
         axes[2].plot(x, step.film * 1e6, STYLE[label], label=label)
     for ax, lab in zip(axes, ("(a) viscous shear (MPa)", "(b) boundary shear (MPa)", "film (µm)")):
         ax.set(xlabel="x (mm)", ylabel=lab, title=f"{angle:g}°")
@@ -189,8 +193,8 @@ def main(out: pathlib.Path) -> None:
     for label in ("initial (Greenwood–Tripp)", "MD"):
         step = runs[label].sel(crank_angle=angle)
         print(f"fig 9.31 at {angle:g} deg, {label}: max viscous shear "
-              f"{float(np.abs(step.shear_stress - step.boundary_shear_stress).max()) / 1e6:.3g} MPa, max boundary shear "
-              f"{float(np.abs(step.boundary_shear_stress).max()) / 1e6:.3g} MPa, h_min {float(step.h_min) * 1e6:.3f} um")
+              f"{float(np.abs(step.shear_stress.values - boundary_shear[label]).max()) / 1e6:.3g} MPa, max boundary "
+              f"shear {float(np.abs(boundary_shear[label]).max()) / 1e6:.3g} MPa, h_min {float(step.h_min) * 1e6:.3f} um")
     for key, ds in sweeps.items():
         peaks = [float(np.abs(ds.sel({key: v}).sel(crank_angle=slice(*TDC)).friction).max()) for v in ds[key].values]
         print(f"fig 9.32 {key}: " + ", ".join(f"{v:g}: {p:.1f} N" for v, p in zip(ds[key].values, peaks)))

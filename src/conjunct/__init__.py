@@ -55,6 +55,9 @@ _LAZY = {
     "island_size_distribution": "conjunct.physics.surfaces",
     "read_topography": "conjunct.io.topography",
     "RoughSurfaceCase": "conjunct.params.rough_surface",
+    # multi-scale friction in the cycle (issue 12)
+    "FrictionModel": "conjunct.params.friction",
+    "MultiscaleSurface": "conjunct.physics.mixed.multiscale",
 }
 
 __all__ = ["InputError", "ConvergenceError", "__version__", *_LAZY]

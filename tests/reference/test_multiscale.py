@@ -253,7 +253,8 @@ def test_load_balance_holds_at_every_step_with_the_multiscale_load(cycles):
     # the boundary parts sum to the boundary friction; the real area is the table's
     parts = ds.friction_adhesion + ds.friction_ploughing + ds.friction_thin_film
     assert np.allclose(parts, ds.friction_boundary, rtol=1e-12, atol=1e-12)
-    assert np.allclose(ds.real_area_fraction, table.area_ratio_at(ds.film.values))
+    face = np.trapezoid(table.area_ratio_at(ds.film.values), x, axis=1) / (x[-1] - x[0])
+    assert np.allclose(ds.real_area_fraction, face, rtol=1e-12, atol=0.0) and float(ds.real_area_fraction.max()) > 0
     assert ds.attrs["friction_model"] == "multiscale" and ds.attrs["load_balance_model"] == "multiscale"
 
 
@@ -309,8 +310,7 @@ def test_multiscale_cycle_outputs_are_named_and_documented(cycles):
     # Reference: the output list — boundary friction split into adhesion, ploughing and thin-film
     # parts, the real-area fraction, the friction model in the attributes; every existing variable kept.
     md, gt = cycles["MD"], cycles["initial"]
-    for name in ("friction_adhesion", "friction_ploughing", "friction_thin_film", "real_area_fraction",
-                 "boundary_shear_stress"):
+    for name in ("friction_adhesion", "friction_ploughing", "friction_thin_film", "real_area_fraction"):
         assert md[name].attrs["units"] and md[name].attrs["long_name"]
     assert set(gt.data_vars) <= set(md.data_vars)
     assert "friction_adhesion" not in gt  # Greenwood–Tripp has one part

@@ -314,7 +314,7 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
         # no cavitation condition: the film is full everywhere, also where p < p_c
         theta = np.maximum(theta, 1.0)
     visc, bound, shear = mixed_friction(case, x, res.film, res.pressure, theta, bc["sliding_velocity"], asperity)
-    parts, tau_b, real_area = boundary_friction_parts(x, res.film, bc["sliding_velocity"], asperity)
+    parts, _, real_area = boundary_friction_parts(x, res.film, bc["sliding_velocity"], asperity)
     length = case.contact_length
     f_v, f_b = visc * length, bound * length
     fric = case.friction
@@ -363,8 +363,8 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
             **({f"friction_{name}": var(ca, force * length, "N", f"boundary friction, {part_names.get(name, name)} "
                                         "part, on the whole ring (+x)")
                 for name, force in parts.items()} if len(parts) > 1 else {}),
-            "boundary_shear_stress": var(xx, tau_b, "Pa", "boundary (asperity) shear stress on the ring (+x)"),
-            "real_area_fraction": var(xx, real_area, "1", "real (asperity) contact area / nominal area"),
+            "real_area_fraction": var(ca, np.trapezoid(real_area, x, axis=1) / (x[-1] - x[0]), "1",
+                                      "real (asperity) contact area / nominal area of the ring face"),
             "friction": var(ca, friction, "N", "total friction on the whole ring (+x)"),
             "friction_coefficient": var(ca, np.abs(friction) / total_load, "1", "friction coefficient |f|/W"),
             "power_loss": var(ca, np.abs(friction * bc["sliding_velocity"]), "W", "friction power loss of the ring"),
