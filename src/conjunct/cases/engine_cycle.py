@@ -290,7 +290,8 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
     influence = line_influence_matrix(x, case.surface.modulus) if solver.deflection else None
     t_table = time.perf_counter()
     asperity = asperity_table(case)  # the friction's (and, unless post-processing, the load balance's)
-    load_table = asperity_table(case, load_balance=True)
+    post = case.friction.multiscale and case.friction.coupling == "post-process"
+    load_table = asperity_table(case, load_balance=True) if post else asperity
     t_solve = time.perf_counter()
     table_time = t_solve - t_table
     res = march_line_contact(

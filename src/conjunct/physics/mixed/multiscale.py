@@ -32,8 +32,8 @@ Two treatments make the result a table the cycle's load balance can use:
       A'_tot(h)/L² = N⁻¹ Σ_i Q((h − z_i)/b),   Q(t) = ½ erfc(t/√2),
 
   a smooth, strictly decreasing function that is the point count as b → 0;
-  b is twice the table's spacing (the table cannot hold finer detail), about
-  1 % of the rms height for the default 512 nodes.
+  b is twice the table's spacing (the table cannot hold finer detail): 3.2 nm,
+  2.6 % of the rms height, for the default surface and 512 nodes.
 * **Adhesion.** With adhesion (and the film's attraction) small islands pull,
   and p(h) may be negative or rise with h near the top of the surface. Under
   the ring's load control the quasi-static loading branch skips such a
@@ -419,6 +419,6 @@ class MultiscaleSurface:
             "envelope_max_difference_pa": self.envelope_difference,
             **{f"multiscale_{k}": v for k, v in self.film.attrs().items()},
             "multiscale_material": (f"E*={a.modulus:g} Pa, work_of_adhesion={a.work_of_adhesion:g} J/m^2, "
-                                    f"z0={a.equilibrium_spacing:g} m, poisson={a.poisson:g}, hardness={a.hardness} Pa, "
+                                    f"z0={a.equilibrium_spacing:g} m, poisson={a.poisson:g}, hardness={a.hardness:g} Pa, "
                                     f"shear_strength={a.shear_strength:g} Pa"),
         }
