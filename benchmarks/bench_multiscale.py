@@ -8,6 +8,9 @@
   Greenwood–Tripp (``friction.model=greenwood-tripp``), timed alternately in the same run, best of 3 each:
   target multiscale ≤ 1.5 × Greenwood–Tripp.
 
+The first build in the process is reported too; under ``make bench`` it follows ``bench_cycle``, which
+clears the numba cache, so it includes compiling the single-asperity kernels (about 8 s).
+
 Writes benchmarks/results/multiscale.json; exits 1 if a target is missed.
 """
 
@@ -77,7 +80,8 @@ def main() -> int:
     }
     (HERE / "results").mkdir(exist_ok=True)
     (HERE / "results" / "multiscale.json").write_text(json.dumps(figures, indent=2))
-    print(f"   table {warm:.3f} s (first in process {first:.3f} s; target 2 s); cycle solver multiscale "
+    print(f"   table {warm:.3f} s (target 2 s; the first in this process, with the fluid's OZ-PY solve and any "
+          f"numba compilation left by a cleared cache, {first:.3f} s); cycle solver multiscale "
           f"{best['multiscale']:.3f} s vs Greenwood-Tripp {best['greenwood-tripp']:.3f} s: ratio {ratio:.2f} "
           f"(target 1.5); Newton {steps['multiscale'][0]:.2f} vs {steps['greenwood-tripp'][0]:.2f} per step")
     ok = warm < TARGETS["table_build_s"] and ratio <= TARGETS["cycle_time_ratio"]
