@@ -22,6 +22,6 @@ from conjunct.params.surface import Surface
 #: case kind -> its case class
 CASE_CLASSES = {cls.kind: cls for cls in (Case, AsperityCase, FilmsCase, RoughSurfaceCase)}
 
-__all__ = ["Case", "AsperityCase", "FilmsCase", "RoughSurfaceCase", "CASE_CLASSES", "Engine", "FrictionModel", "Lubricant",
-           "lubricant", "lubricant_names", "Reciprocator", "Ring", "RingPack", "ring_pack", "ring_pack_names",
+__all__ = ["Case", "AsperityCase", "FilmsCase", "RoughSurfaceCase", "CASE_CLASSES", "Engine", "FrictionModel",
+           "Lubricant", "lubricant", "lubricant_names", "Reciprocator", "Ring", "RingPack", "ring_pack", "ring_pack_names",
            "SolverSettings", "Surface"]

@@ -82,7 +82,8 @@ def plot_friction(ds: xr.Dataset) -> Figure:
         ax.plot(a, ds[name].values, style, label=label)
     for name in ("friction_adhesion", "friction_ploughing", "friction_thin_film"):  # multi-scale model
         if name in ds:
-            ax.plot(a, ds[name].values, "-", lw=0.8, label="boundary: " + name.removeprefix("friction_").replace("_", "-"))
+            part = name.removeprefix("friction_").replace("_", "-")
+            ax.plot(a, ds[name].values, "-", lw=0.8, label=f"boundary: {part}")
     ax.axhline(0.0, color="0.5", lw=0.5)
     ax.set(xlim=(a[0], a[-1]), xlabel="crank angle (deg)", ylabel="friction force (N)")
     ax.set_xticks(np.arange(0.0, 721.0, 90.0))

@@ -16,7 +16,7 @@ so the table's separation needs no shift:
 
     p(h)    = L⁻² ∫_{A'_s}^{A'_L(h)} [P(A') + P_film(A')] n(A'; A'_L) dA'      (eq. 9.10–9.11)
     A_r/A   = L⁻² ∫ πa²(A') n dA'
-    τ_b(h)  = L⁻² ∫ [τ_a πa² + F_plough + F_film] n dA'                         (eq. 9.13–9.14, boundary part)
+    τ_b(h)  = L⁻² ∫ [τ_a πa² + F_plough + F_film] n dA'              (eq. 9.13–9.14, boundary part)
 
 with A'_L(h) = (3 − D)/(D − 1) A'_tot(h) (eq. 9.12) and A'_tot(h) the area of
 the generated surface above the level h. The per-island quantities depend on
@@ -419,6 +419,6 @@ class MultiscaleSurface:
             "envelope_max_difference_pa": self.envelope_difference,
             **{f"multiscale_{k}": v for k, v in self.film.attrs().items()},
             "multiscale_material": (f"E*={a.modulus:g} Pa, work_of_adhesion={a.work_of_adhesion:g} J/m^2, "
-                                    f"z0={a.equilibrium_spacing:g} m, poisson={a.poisson:g}, hardness={a.hardness:g} Pa, "
-                                    f"shear_strength={a.shear_strength:g} Pa"),
+                                    f"z0={a.equilibrium_spacing:g} m, poisson={a.poisson:g}, "
+                                    f"hardness={a.hardness:g} Pa, shear_strength={a.shear_strength:g} Pa"),
         }
