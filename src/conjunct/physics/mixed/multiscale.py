@@ -420,5 +420,6 @@ class MultiscaleSurface:
             **{f"multiscale_{k}": v for k, v in self.film.attrs().items()},
             "multiscale_material": (f"E*={a.modulus:g} Pa, work_of_adhesion={a.work_of_adhesion:g} J/m^2, "
                                     f"z0={a.equilibrium_spacing:g} m, poisson={a.poisson:g}, "
-                                    f"hardness={a.hardness:g} Pa, shear_strength={a.shear_strength:g} Pa"),
+                                    f"hardness={'none' if a.hardness is None else format(a.hardness, 'g') + ' Pa'}, "
+                                    f"shear_strength={a.shear_strength:g} Pa"),
         }
