@@ -61,6 +61,9 @@ _LAZY = {
     "half_space_deflection": "conjunct.physics.elastic.point",
     "point_contact_approach": "conjunct.cases.point_approach",
     "PointContactCase": "conjunct.params.point_contact",
+    # multi-scale friction in the cycle (issue 12)
+    "FrictionModel": "conjunct.params.friction",
+    "MultiscaleSurface": "conjunct.physics.mixed.multiscale",
 }
 
 __all__ = ["InputError", "ConvergenceError", "__version__", *_LAZY]

@@ -11,6 +11,7 @@ from conjunct.params.asperity import AsperityCase
 from conjunct.params.case import Case
 from conjunct.params.engine import Engine
 from conjunct.params.films import FilmsCase
+from conjunct.params.friction import FrictionModel
 from conjunct.params.lubricant import Lubricant, lubricant, lubricant_names
 from conjunct.params.point_contact import PointContactCase
 from conjunct.params.rig import Reciprocator
@@ -24,5 +25,5 @@ from conjunct.params.surface import Surface
 CASE_CLASSES = {cls.kind: cls for cls in (Case, AsperityCase, FilmsCase, PointContactCase, RoughSurfaceCase)}
 
 __all__ = ["Case", "AsperityCase", "FilmsCase", "PointContactCase", "RoughSurfaceCase", "CASE_CLASSES", "Engine",
-           "Lubricant", "lubricant", "lubricant_names", "Reciprocator", "Ring", "RingPack", "ring_pack",
-           "ring_pack_names", "SolverSettings", "Surface"]
+           "FrictionModel", "Lubricant", "lubricant", "lubricant_names", "Reciprocator", "Ring", "RingPack",
+           "ring_pack", "ring_pack_names", "SolverSettings", "Surface"]
