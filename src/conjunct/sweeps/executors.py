@@ -27,6 +27,8 @@ from __future__ import annotations
 import contextlib
 import dataclasses
 import json
+import shutil
+import tempfile
 import traceback
 import uuid
 import warnings
@@ -306,8 +308,11 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None):
     try:
         with dask.config.set(config), warnings.catch_warnings():
             warnings.filterwarnings("ignore", message="Port .* is already in use")
+            # the workers' scratch space is the cluster's own (not the shared /tmp/dask-scratch-space,
+            # where two sweeps at once, e.g. two test runs, would share lock files)
+            scratch = tempfile.mkdtemp(prefix="conjunct-dask-")
             cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                                   dashboard_address=None, silence_logs=logging.ERROR)
+                                   dashboard_address=None, silence_logs=logging.ERROR, local_directory=scratch)
     finally:
         if freeze:
             gc.unfreeze()
@@ -316,6 +321,7 @@ def local_cluster(workers: int = 2, *, runner: Callable | None = None):
             yield client
     finally:
         cluster.close()
+        shutil.rmtree(scratch, ignore_errors=True)
 
 
 def run_dask(points: Sequence[SweepPoint], points_dir: Path, *, workers: int = 2,
