@@ -294,6 +294,30 @@ def test_ehl_limit_against_hamrock_dowson():
     assert s.peak_pressure == pytest.approx(3 * w / (2 * np.pi * a * a), rel=0.1)
 
 
+def test_load_control_follows_the_branch_of_the_previous_step():
+    # where the load against gap is not monotone (solvation), a given load has several separations;
+    # with load= the solver continues from the previous step's state and finds the root on its side.
+    # References: the separation-controlled solve (an independent path through the solver: no load
+    # row) at the separation found must carry the same load, and the two roots must lie on either
+    # side of the load maximum that the separation-controlled curve shows between 5.1 and 5.3 nm
+    # (measured: 5.141 and 5.255 nm, loads matched to 4e-11 and 3e-10).
+    lub = lubricant("omcts")
+    r_s, u = 1.5e-3, 1e-4
+    s8 = math.sqrt(2 * r_s * 1e-8)
+    kw = dict(modulus=36e9, solvation="omcts", hamaker=1.4e-20, grid=(60, 40), extent=(-3 * s8, 2 * s8, 2 * s8))
+    curve = {h: solve_point_contact(r_s, h, u, lub, **kw) for h in (5.1e-9, 5.15e-9, 5.2e-9, 5.3e-9)}
+    w = curve[5.15e-9].load
+    assert curve[5.2e-9].load > w > max(curve[5.1e-9].load, curve[5.3e-9].load)  # a maximum in (5.1, 5.3) nm
+    roots = []
+    for h_prev in (5.1e-9, 5.3e-9):
+        s = solve_point_contact(r_s, None, u, lub, load=w, previous=curve[h_prev], time_step=1e6, **kw)
+        assert s.converged and s.load == pytest.approx(w, rel=1e-8)
+        check = solve_point_contact(r_s, s.separation, u, lub, **kw)
+        assert check.load == pytest.approx(w, rel=1e-7)
+        roots.append(s.separation)
+    assert 5.1e-9 < roots[0] < 5.2e-9 < roots[1] < 5.3e-9
+
+
 # --------------------------------------------------------------------------- conservation and grids
 
 def _face_fluxes(s, lub, u):
