@@ -510,7 +510,7 @@ def solve_point_contact_with(radius, separation, entrainment_speed, lubricant, *
             break
         merit = max(res1, resF, abs(lerr))
         history.append(merit)
-        if merit > 1e8 or (it > 12 and merit > 0.5 * min(history[-8:-4])):
+        if merit > 1e8 or (it > 8 and merit > 0.5 * min(history[-8:-4])):
             status = "diverged" if merit > 1e8 else "stagnated"
             break
         stale_ok = lu is not None and lu_age > 0 and (
