@@ -93,14 +93,18 @@ class DeflectionOperator:
         self.dx, self.dy = float(dx), float(dy)
         self.modulus = float(modulus)
         self._khat = _kernel_fft(self.nx, self.ny, self.dx, self.dy)
-        self._pad = np.zeros((2 * self.nx, 2 * self.ny))
 
     def __call__(self, pressure):
-        """Deflection (m) of the (nx, ny) gauge pressure field (Pa)."""
-        pad = self._pad
-        pad[: self.nx, : self.ny] = pressure
-        out = sfft.irfft2(sfft.rfft2(pad) * self._khat, s=pad.shape)
-        return out[: self.nx, : self.ny] / self.modulus
+        """Deflection (m) of the (nx, ny) gauge pressure field (Pa).
+
+        The 2-D transforms of the padded grid are pruned: the rows beyond nx are zero on the
+        way in and not wanted on the way out, so the transforms along y run over nx rows only.
+        """
+        nx, ny = self.nx, self.ny
+        spectrum = sfft.fft(sfft.rfft(pressure, n=2 * ny, axis=1), n=2 * nx, axis=0)
+        spectrum *= self._khat
+        out = sfft.irfft(sfft.ifft(spectrum, axis=0)[:nx], n=2 * ny, axis=1)
+        return out[:, :ny] / self.modulus
 
     def self_coefficient(self):
         """D_00 (m/Pa): displacement of a node under unit pressure on its own cell."""
