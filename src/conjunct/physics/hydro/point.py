@@ -641,7 +641,7 @@ def _schur_step(lu, b_val, cols, S, G, pos, deflect, d00, F, z1, area_w, h_scale
     diag = np.ones(size)
     diag[:N] = np.maximum(1.0 - d00 * G, 0.1)
     pre = spla.LinearOperator((size, size), matvec=lambda v: v / diag, dtype=float)
-    rtol = min(1e-2, max(1e-10, 0.1 * min(res1, float(np.max(np.abs(rhs))))))
+    rtol = min(1e-1, max(1e-10, 0.1 * min(res1, float(np.max(np.abs(rhs))))))
     sol, info = spla.gmres(op, rhs, rtol=rtol, atol=0.0, restart=60, maxiter=10, M=pre)
     if info < 0 or not np.all(np.isfinite(sol)):
         return None, None, 0.0, False
