@@ -73,7 +73,9 @@ def test_builtin_default_case_is_the_design_example(tmp_path):
     assert "thesis-ch2-2000rpm" in builtin_case_names()
     for part in ("engine", "solver"):
         assert as_dict(getattr(builtin, part)) == as_dict(getattr(example, part)), part
-    drop = lambda d: {k: v for k, v in d.items() if k not in ("source", "name")}  # noqa: E731
+    # the DESIGN example's lubricant has the isothermal fields only; the preset adds its temperature law
+    thermal = ("temperature", "viscosity_temperature", "viscosity_parameters", "thermal_expansion")
+    drop = lambda d: {k: v for k, v in d.items() if k not in ("source", "name", *thermal)}  # noqa: E731
     for part in ("ring", "surface", "lubricant"):
         assert drop(as_dict(getattr(builtin, part))) == drop(as_dict(getattr(example, part))), part
     written = tomllib.loads(builtin_case_text("thesis-ch2-2000rpm"))["ring"]

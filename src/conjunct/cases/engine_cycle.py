@@ -27,7 +27,7 @@ from conjunct.cases.summary import cycle_summary
 from conjunct.errors import InputError
 from conjunct.params import Case
 from conjunct.physics.elastic.line import line_influence_matrix
-from conjunct.physics.hydro.transient import march_line_contact
+from conjunct.physics.hydro.transient import MarchState, march_line_contact
 from conjunct.physics.kinematics import piston_velocity
 from conjunct.physics.mixed.friction import viscous_shear_stress
 from conjunct.physics.mixed.greenwood_tripp import greenwood_tripp_asperity_table
@@ -173,7 +173,32 @@ def multiscale_surface(case: Case):
     return _multiscale(case.friction, float(case.surface.modulus))
 
 
-def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asperity=None):
+def film_temperature(case: Case, crank_angle_deg):
+    """Film temperature (K) and its η0 (Pa·s) at each crank angle (deg): the liner's under the ring; (None, None) if isothermal.
+
+    The film is isothermal across the face at the liner temperature under the
+    ring centre (`Engine.liner_temperature_at` of the ring's travel,
+    `conjunct.cases.liner_oil.ring_position`); η0(T) from the lubricant's
+    viscosity–temperature law (`Lubricant.viscosity_at_temperature`).
+    """
+    if case.engine is None or case.engine.isothermal:
+        return None, None
+    from conjunct.cases.liner_oil import ring_position
+
+    t = case.engine.liner_temperature_at(ring_position(case, crank_angle_deg))
+    return t, case.lubricant.viscosity_at_temperature(t)
+
+
+def pressure_viscosity_at(lubricant, viscosity):
+    """α0 (1/Pa) of the lubricant at the ambient viscosities ``viscosity`` (Pa·s): Roelands' Z kept; α0 at η0 itself."""
+    from conjunct.physics.rheology import roelands_pressure_viscosity, roelands_z
+
+    eta = np.asarray(viscosity, float)
+    z = roelands_z(lubricant.viscosity, lubricant.pressure_viscosity)
+    return np.where(eta == lubricant.viscosity, lubricant.pressure_viscosity, roelands_pressure_viscosity(eta, z))
+
+
+def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asperity=None, lubricant=None):
     """Viscous, boundary and total friction per unit circumference (N/m), eq. 2.11–2.16.
 
     Viscous shear τ = ηU/h − (h/2)∂p/∂x on the ring (U = −u, the liner's speed
@@ -184,7 +209,9 @@ def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asper
 
     Parameters: ``x`` (n,) m; ``film`` (m), ``pressure`` (Pa), ``theta`` (nt, n);
     ``sliding_velocity`` u (nt,) m/s; ``asperity`` the `AsperityTable` the
-    film was solved with (default: `asperity_table` of the case).
+    film was solved with (default: `asperity_table` of the case);
+    ``lubricant`` (η0 (nt,) Pa·s, α0 (nt,) 1/Pa) of each step for a film whose
+    temperature changes (default: the case's lubricant).
 
     Returns
     -------
@@ -195,7 +222,12 @@ def mixed_friction(case: Case, x, film, pressure, theta, sliding_velocity, asper
     table = asperity_table(case) if asperity is None else asperity
     U = -np.asarray(sliding_velocity, float)[:, None]
     dx = float(x[1] - x[0])
-    eta = case.lubricant.viscosity_at(pressure)
+    if lubricant is None:
+        eta = case.lubricant.viscosity_at(pressure)
+    else:
+        from conjunct.physics.rheology import roelands_viscosity
+
+        eta = roelands_viscosity(pressure, lubricant[0][:, None], lubricant[1][:, None])
     dpdx = np.gradient(pressure, dx, axis=1)
     wet = np.minimum(theta, 1.0) * (1.0 - table.area_ratio_at(film))
     tau_v = viscous_shear_stress(eta, U, film, dpdx) * wet
@@ -292,14 +324,30 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
     asperity = asperity_table(case)  # the friction's (and, unless post-processing, the load balance's)
     post = case.friction.multiscale and case.friction.coupling == "post-process"
     load_table = asperity_table(case, load_balance=True) if post else asperity
+    temperature, eta0 = film_temperature(case, angles)
     t_solve = time.perf_counter()
     table_time = t_solve - t_table
-    res = march_line_contact(
-        x, hs, times, bc["u_mean"], bc["ring_load"], bc["p_upper"], bc["p_lower"], lub,
-        cavitation=solver.cavitation, influence=influence, asperity=load_table,
-        tolerance=solver.tolerance, load_tolerance=solver.load_tolerance,
-        max_iterations=solver.max_iterations, h0_initial=2.0 * case.surface.roughness,
-        record_from=n_warm, progress=progress)
+    inputs = (bc["u_mean"], bc["ring_load"], bc["p_upper"], bc["p_lower"])
+    settings = dict(cavitation=solver.cavitation, influence=influence, asperity=load_table,
+                    tolerance=solver.tolerance, load_tolerance=solver.load_tolerance,
+                    max_iterations=solver.max_iterations, h0_initial=2.0 * case.surface.roughness)
+    liner = None
+    if case.oil.flooded:
+        res = march_line_contact(x, hs, times, *inputs, lub, **settings, record_from=n_warm, progress=progress,
+                                 viscosity=eta0)
+    else:
+        from conjunct.cases.liner_oil import starved_march
+
+        h0 = 2.0 * case.surface.roughness
+        state = MarchState(phi=np.zeros(n), theta_old=np.ones(n), h_old=h0 + hs, deflection=np.zeros(n), h0=h0)
+
+        def march(index, t, start, state, oil, step_done):
+            return march_line_contact(x, hs, t, *(a[index] for a in inputs), lub, **settings, record_from=start,
+                                      progress=step_done, viscosity=None if eta0 is None else eta0[index],
+                                      oil=oil, state=state)
+
+        res, liner = starved_march(case, march, state, angles, times, n_warm, bc["u_mean"], float(x[1] - x[0]),
+                                   progress)
     solve_time = time.perf_counter() - t_solve
 
     rec = slice(n_warm, None)
@@ -314,7 +362,9 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
     elif solver.cavitation == "none":
         # no cavitation condition: the film is full everywhere, also where p < p_c
         theta = np.maximum(theta, 1.0)
-    visc, bound, shear = mixed_friction(case, x, res.film, res.pressure, theta, bc["sliding_velocity"], asperity)
+    rec_lub = None if eta0 is None else (eta0[rec], pressure_viscosity_at(lub, eta0[rec]))
+    visc, bound, shear = mixed_friction(case, x, res.film, res.pressure, theta, bc["sliding_velocity"], asperity,
+                                        rec_lub)
     parts, _, real_area = boundary_friction_parts(x, res.film, bc["sliding_velocity"], asperity)
     length = case.contact_length
     f_v, f_b = visc * length, bound * length
@@ -340,6 +390,17 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
         return (dims, np.asarray(data), {"units": units, "long_name": long_name})
 
     ca, xx = ("crank_angle",), ("crank_angle", "x")
+    extra, extra_coords, extra_attrs = {}, {}, {"oil_supply": "flooded" if case.oil.flooded else case.oil.supply,
+                                                 "film_temperature_model": "isothermal" if temperature is None
+                                                 else f"liner ({case.engine.liner_temperature_source or 'case file'})"}
+    if liner is not None:
+        from conjunct.cases.liner_oil import oil_outputs
+
+        extra, extra_coords, more = oil_outputs(liner, theta, bc["u_mean"], a, length)
+        extra_attrs |= more
+    if temperature is not None:
+        extra |= {"film_temperature": var(ca, temperature[rec], "K", "film temperature (the liner's under the ring)"),
+                  "film_viscosity": var(ca, eta0[rec], "Pa*s", "film viscosity at zero gauge pressure")}
     ds = xr.Dataset(
         {
             "sliding_velocity": var(ca, bc["sliding_velocity"], "m/s", "piston sliding velocity (+ away from the head)"),
@@ -376,10 +437,12 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
             "inlet_bubble_length": var(ca, inlet_len, "m", "cavitated length upstream of the pressure peak"),
             "newton_iterations": var(ca, res.iterations, "1", "Newton iterations of the step"),
             "converged": var(ca, converged, "1", "step converged to the solver tolerances"),
+            **extra,
         },
         coords={
             "crank_angle": ("crank_angle", a, {"units": "deg", "long_name": "crank angle (0 = intake TDC, 360 = firing TDC)"}),
             "x": ("x", x, {"units": "m", "long_name": "axial position on the ring face (+ towards the crankcase)"}),
+            **extra_coords,
         },
         attrs={
             **result_attrs(case),
@@ -401,6 +464,7 @@ def run_cycle(case: Case, *, progress=None) -> xr.Dataset:
                 "blow_by_l_per_min": float(gas_flow["blow_by_rate"]),
                 "gas_flow_cycles_to_periodicity": int(gas_flow.attrs["cycles_to_periodicity"])}),
             **model_attrs,
+            **extra_attrs,
             "solver_time_s": solve_time,
             "wall_time_s": time.perf_counter() - t_start,
             "converged_steps": int(converged.sum()),

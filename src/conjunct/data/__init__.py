@@ -24,6 +24,8 @@ from conjunct.data.sets import (  # noqa: F401 (re-exported: __all__ = sets.__al
     surface_set,
     trace_names,
     trace_set,
+    viscosity_temperature_names,
+    viscosity_temperature_set,
 )
 
 __all__ = sets.__all__

@@ -13,18 +13,19 @@ set (``lubricants.toml``) or a folder with a file per set (``traces/``) — read
 once and returned as fresh copies. This is the only place that reads them:
 physics and params ask for a set by name.
 
-========== =========================== ====================================================
-kind       file                        used by
-========== =========================== ====================================================
-lubricant  ``lubricants.toml``         `conjunct.params.lubricant` (``Lubricant``)
-ring_pack  ``ringpacks.toml``          `conjunct.params.ring_pack` (``RingPack``)
-trace      ``traces/<name>.toml``      `conjunct.physics.combustion.single_zone_pressure`
-solvation  ``films/solvation.toml``    `conjunct.physics.films.empirical.chan_horn_pressure`
-eyring     ``films/eyring.toml``       `conjunct.physics.films.eyring.eyring_solvation_shear`
-fluid      ``films/fluids.toml``       `conjunct.physics.films.HardSphereFluid`
-asperity   ``asperity/<name>.toml``    `conjunct.physics.asperity.Asperity`
-surface    ``surfaces.toml``           `conjunct.physics.surfaces` (``GaussianSurface``, ``FractalSurface``)
-========== =========================== ====================================================
+===================== ============================== =====================================================================
+kind                  file                           used by
+===================== ============================== =====================================================================
+lubricant             ``lubricants.toml``            `conjunct.params.lubricant` (``Lubricant``)
+viscosity_temperature ``viscosity_temperature.toml`` `conjunct.params.lubricant` (its viscosity–temperature law)
+ring_pack             ``ringpacks.toml``             `conjunct.params.ring_pack` (``RingPack``)
+trace                 ``traces/<name>.toml``         `conjunct.physics.combustion.single_zone_pressure`
+solvation             ``films/solvation.toml``       `conjunct.physics.films.empirical.chan_horn_pressure`
+eyring                ``films/eyring.toml``          `conjunct.physics.films.eyring.eyring_solvation_shear`
+fluid                 ``films/fluids.toml``          `conjunct.physics.films.HardSphereFluid`
+asperity              ``asperity/<name>.toml``       `conjunct.physics.asperity.Asperity`
+surface               ``surfaces.toml``              `conjunct.physics.surfaces` (``GaussianSurface``, ``FractalSurface``)
+===================== ============================== =====================================================================
 """
 
 from __future__ import annotations
@@ -38,6 +39,7 @@ from conjunct.errors import InputError, did_you_mean
 
 __all__ = [
     "lubricant_names", "lubricant_set",
+    "viscosity_temperature_names", "viscosity_temperature_set",
     "ring_pack_names", "ring_pack_set",
     "trace_names", "trace_set",
     "solvation_names", "solvation_set",
@@ -77,6 +79,18 @@ def lubricant_set(name: str) -> dict:
     """A shipped lubricant: ``viscosity`` (Pa·s), ``pressure_viscosity`` (1/Pa), ``density``
     (kg/m³), ``bulk_modulus`` (Pa), ``cavitation_pressure`` (Pa, absolute), ``source``."""
     return _entry("lubricants.toml", "lubricant.preset", name)
+
+
+def viscosity_temperature_names() -> list[str]:
+    """Lubricant sets with a shipped viscosity–temperature law (``viscosity_temperature.toml``)."""
+    return sorted(_read("viscosity_temperature.toml"))
+
+
+def viscosity_temperature_set(name: str) -> dict:
+    """The viscosity–temperature law of a shipped lubricant: ``temperature`` (K, its reference),
+    ``law`` ("walther" | "vogel"), ``points`` (tables of ``temperature`` K and ``viscosity`` Pa·s or
+    ``kinematic_viscosity`` m²/s, each with its ``source``), ``thermal_expansion`` (1/K), ``source``."""
+    return _entry("viscosity_temperature.toml", "lubricant.preset", name)
 
 
 def ring_pack_names() -> list[str]:

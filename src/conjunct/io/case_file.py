@@ -26,11 +26,12 @@ import tomli_w
 
 from conjunct.errors import InputError, did_you_mean
 from conjunct.io.plausibility import check_plausible
-from conjunct.io.tables import read_pressure_trace, read_profile
+from conjunct.io.tables import read_liner_temperature, read_pressure_trace, read_profile
 from conjunct.io.units import convert, describe, to_si
 from conjunct.params import (AsperityCase, Case, Engine, FilmsCase, FrictionModel, Lubricant, Reciprocator, Ring,
                              RoughSurfaceCase, SolverSettings, Surface, lubricant)
 from conjunct.params.asperity import ASPERITY_UNITS
+from conjunct.params.oil import OilSupply
 from conjunct.params.rough_surface import FILM_UNITS, MATERIAL_UNITS, SURFACE_UNITS
 from conjunct.params.point_contact import PointContactCase
 
@@ -42,6 +43,8 @@ DEFAULT_CASE = "thesis-ch2-2000rpm"
 BUILTIN_TRACE_PREFIX = "builtin:"
 BUILTIN_PROFILE_PREFIX = "builtin:"
 LUBRICANT_FIELDS = ("viscosity", "pressure_viscosity", "density", "bulk_modulus", "cavitation_pressure")
+#: the lubricant's temperature keys (reference temperature, viscosity-temperature law, thermal expansion)
+LUBRICANT_THERMAL = ("temperature", "viscosity_temperature", "viscosity_parameters", "thermal_expansion")
 _NAMED_PROFILES = ("parabolic", "polynomial", "table")
 
 _TOP = ("name", "description")
@@ -52,18 +55,20 @@ KIND_KEYS: dict[str, dict[str, tuple[str, ...]]] = {
     "cycle": {
         "": _TOP,
         "engine": ("bore", "crank_radius", "rod_length", "speed", "cylinder_pressure",
-                   "ambient_pressure", "trace_angle", "trace_pressure"),
+                   "ambient_pressure", "trace_angle", "trace_pressure", "liner_temperature",
+                   "liner_temperature_position", "liner_temperature_source"),
         "rig": ("crank_radius", "frequency", "load", "segment_length", "ambient_pressure"),
         "ring": ("face_width", "crown_height", "profile", "coefficients", "table_x", "table_h",
                  "tension", "back_pressure_fraction", "land_pressure_fraction",
                  "upper_edge", "lower_edge", "source"),
-        "lubricant": ("preset", "name", *LUBRICANT_FIELDS, "source"),
+        "lubricant": ("preset", "name", *LUBRICANT_FIELDS, *LUBRICANT_THERMAL, "source"),
         "surface": ("roughness", "asperity_density_radius_sigma", "sigma_over_beta", "eyring_stress",
                     "boundary_friction_coefficient", "modulus", "source"),
         "friction": ("model", "fractal_dimension", "fractal_roughness", "length", "cutoff", "asperity_model",
                      "elastoplastic", "work_of_adhesion", "hardness", "shear_strength", "poisson",
                      "equilibrium_spacing", "solvation", "solvation_cutoff", "coupling"),
         "gas_flow": ("model", "ring_pack"),
+        "oil": ("supply", "periodic_tolerance", "cycles_max"),
         "solver": ("nodes", "crank_step", "cavitation", "deflection", "warmup", "tolerance",
                    "load_tolerance", "max_iterations"),
     },
@@ -111,7 +116,8 @@ for _sections in KIND_KEYS.values():
 _SECTIONS = tuple(k for k in KEYS if k)
 _RING_DEFAULTS = {f.name: f.default for f in dataclasses.fields(Ring)}
 #: an override of the selector drops the keys that belonged to the old selection
-_SELECTORS = {("lubricant", "preset"): ("name", "source", *LUBRICANT_FIELDS),
+_SELECTORS = {("lubricant", "preset"): ("name", "source", *LUBRICANT_FIELDS, *LUBRICANT_THERMAL),
+              ("engine", "liner_temperature"): ("liner_temperature_position",),
               ("ring", "profile"): ("coefficients", "table_x", "table_h", "source"),
               ("engine", "cylinder_pressure"): ("trace_angle", "trace_pressure"),
               ("gas_flow", "model"): ("ring_pack",),
@@ -227,7 +233,8 @@ def parse_override(item: str) -> tuple[str, str, object]:
                          did_you_mean(section, _SECTIONS))
     _check_key(section, name, text)
     value = parse_value(text)
-    if (section, name) in (("ring", "profile"), ("engine", "cylinder_pressure")) and _is_path(value):
+    if (section, name) in (("ring", "profile"), ("engine", "cylinder_pressure"), ("engine", "liner_temperature")) \
+            and _is_path(value):
         value = str(Path(value).resolve())
     return section, name, value
 
@@ -436,10 +443,27 @@ def _cycle_case(raw: Mapping, base_dir: Path, keys, **names) -> Case:
         with _as_written(section, table):
             parts[section] = build(table, base_dir)
     parts["ring_pack"] = _gas_flow(_section(raw, "gas_flow", required=False, keys=keys))
+    table = _section(raw, "oil", required=False, keys=keys)
+    with _as_written("oil", table):
+        parts["oil"] = _oil(table)
     table = _section(raw, "friction", required=False, keys=keys)
     with _as_written("friction", table):
         parts["friction"] = _friction(table)
         return Case(**names, **parts)
+
+
+def _oil(t: Mapping) -> OilSupply:
+    """The ``[oil]`` section: ``supply = "flooded"`` (default) or a film thickness; every key defaulted."""
+    kw = _quantities(OilSupply, "oil", t, partial=True)
+    supply = t.get("supply", "flooded")
+    if not (isinstance(supply, str) and supply.strip().lower() == "flooded"):
+        if isinstance(supply, str) and not any(c.isdigit() for c in supply):
+            raise InputError("oil.supply", supply, "'flooded' or a film thickness, e.g. \"1.5 um\"",
+                             did_you_mean(supply, ("flooded",)))
+        kw["supply"] = to_si(supply, "m", "oil.supply")
+    if "cycles_max" in t:
+        kw["cycles_max"] = t["cycles_max"]
+    return OilSupply(**kw)
 
 
 def _friction(t: Mapping) -> FrictionModel:
@@ -657,7 +681,35 @@ def _engine(t: dict, base_dir: Path) -> Engine:
     else:
         label = _string("engine", t, "cylinder_pressure")
         angle, pressure, label = _trace(label, base_dir)
-    return Engine(**kw, trace_angle=tuple(angle), trace_pressure=tuple(pressure), cylinder_pressure=label)
+    return Engine(**kw, trace_angle=tuple(angle), trace_pressure=tuple(pressure), cylinder_pressure=label,
+                  **_liner_temperature(t, base_dir))
+
+
+def _liner_temperature(t: Mapping, base_dir: Path) -> dict:
+    """``engine.liner_temperature``: one value, [TDC, BDC], a list with ``liner_temperature_position``, or a CSV path."""
+    if "liner_temperature" not in t:
+        if "liner_temperature_position" in t:
+            raise InputError("engine.liner_temperature_position", t["liner_temperature_position"],
+                             "no positions without engine.liner_temperature")
+        return {}
+    value = t["liner_temperature"]
+    if isinstance(value, str) and _is_path(value) or (isinstance(value, str) and value.lower().endswith(".csv")):
+        if "liner_temperature_position" in t:
+            raise InputError("engine.liner_temperature_position", t["liner_temperature_position"],
+                             "no positions with a CSV liner_temperature (the file gives them)")
+        path = _resolve(base_dir, value)
+        position, temperature = read_liner_temperature(path)
+        return {"liner_temperature": tuple(temperature), "liner_temperature_position": tuple(position),
+                "liner_temperature_source": str(path)}
+    temperature = _si_list("engine", t, "liner_temperature", "K", scalar=True)
+    position = _si_list("engine", t, "liner_temperature_position", "m") if "liner_temperature_position" in t else ()
+    if len(temperature) > 2 and not position:
+        raise InputError("engine.liner_temperature", list(t["liner_temperature"]) if isinstance(
+            t["liner_temperature"], list) else t["liner_temperature"],
+            "one value, two (at the ring's TDC and BDC positions) or a CSV path; "
+            "more values need engine.liner_temperature_position")
+    return {"liner_temperature": temperature, "liner_temperature_position": position,
+            "liner_temperature_source": _string("engine", t, "liner_temperature_source", "case file")}
 
 
 GAS_FLOW_MODELS = ("scaled", "orifice-volume")
@@ -752,16 +804,31 @@ def _ring(t: dict, base_dir: Path) -> Ring:
                 table_x=table_x, table_h=table_h, source=source, **edges)
 
 
+def _lubricant_thermal(t: Mapping) -> dict:
+    """The lubricant's temperature keys given in ``t`` (K, law name, parameters, 1/K; the last as a quantity)."""
+    out = {}
+    if "temperature" in t:
+        out["temperature"] = to_si(t["temperature"], "K", "lubricant.temperature")
+    if "viscosity_temperature" in t:
+        out["viscosity_temperature"] = _string("lubricant", t, "viscosity_temperature")
+    if "viscosity_parameters" in t:
+        values = t["viscosity_parameters"]
+        if not isinstance(values, list) or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in values):
+            raise InputError("lubricant.viscosity_parameters", values, "a list of numbers (the law's SI parameters)")
+        out["viscosity_parameters"] = tuple(float(v) for v in values)
+    return out
+
+
 def _lubricant(t: dict, base_dir: Path) -> Lubricant:
     if "preset" in t:
         base = lubricant(_string("lubricant", t, "preset"))
-        given = _quantities(Lubricant, "lubricant", t, partial=True)
+        given = _quantities(Lubricant, "lubricant", t, partial=True) | _lubricant_thermal(t)
         changed = sorted(k for k in given if given[k] != getattr(base, k))
-        values = {k: getattr(base, k) for k in LUBRICANT_FIELDS} | given
+        values = {k: getattr(base, k) for k in (*LUBRICANT_FIELDS, *LUBRICANT_THERMAL)} | given
         name = base.name + (" (modified)" if changed else "")
         source = base.source + (f"; case file sets {', '.join(changed)}" if changed else "")
     else:
-        values = _quantities(Lubricant, "lubricant", t)
+        values = _quantities(Lubricant, "lubricant", t) | _lubricant_thermal(t)
         name, source = "custom", "case file"
     return Lubricant(name=_string("lubricant", t, "name", name),
                      source=_string("lubricant", t, "source", source), **values)
@@ -864,17 +931,27 @@ def case_to_toml(case) -> str:
         engine_keys = ["bore", "crank_radius", "rod_length", "speed", "ambient_pressure", "cylinder_pressure"]
         if not _is_builtin_trace(e):
             engine_keys += ["trace_angle", "trace_pressure"]
-        section("engine", e, engine_keys, {"trace_angle": "deg", "trace_pressure": "Pa"})
+        if not e.isothermal:
+            engine_keys += ["liner_temperature"] + (["liner_temperature_position"] if e.liner_temperature_position
+                                                    else []) + ["liner_temperature_source"]
+        section("engine", e, engine_keys, {"trace_angle": "deg", "trace_pressure": "Pa", "liner_temperature": "K",
+                                           "liner_temperature_position": "m"})
     else:
         section("rig", case.rig, KEYS["rig"])
     ring_keys = ["face_width", "crown_height", "profile", "tension", "back_pressure_fraction",
                  "land_pressure_fraction", "upper_edge", "lower_edge", "source"]
     ring_keys += {"polynomial": ["coefficients"], "table": ["table_x", "table_h"]}.get(r.profile, [])
     section("ring", r, ring_keys, {"coefficients": "m", "table_x": "m", "table_h": "m"})
-    section("lubricant", case.lubricant, ["name", *LUBRICANT_FIELDS, "source"])
+    section("lubricant", case.lubricant, ["name", *LUBRICANT_FIELDS, *LUBRICANT_THERMAL, "source"],
+            {"temperature": "K"})
     section("surface", case.surface, KEYS["surface"])
     if case.friction != FrictionModel():
         section("friction", case.friction, KIND_KEYS["cycle"]["friction"])
+    if case.oil != OilSupply():
+        lines.extend(["", "[oil]", f"supply = {_value('flooded' if case.oil.flooded else case.oil.supply)}"
+                      + ("" if case.oil.flooded else "  # m"),
+                      f"periodic_tolerance = {_value(case.oil.periodic_tolerance)}",
+                      f"cycles_max = {_value(case.oil.cycles_max)}"])
     if case.ring_pack is not None:
         lines.extend(["", "[gas_flow]", 'model = "orifice-volume"', f"ring_pack = {_value(case.ring_pack.name)}"])
     section("solver", case.solver, KEYS["solver"])

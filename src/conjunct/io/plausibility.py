@@ -75,6 +75,14 @@ def _parabolic_crown(case):
     return case.ring.crown_height if case.ring.profile == "parabolic" else None
 
 
+def _liner_temperature_low(case):
+    return min(case.engine.liner_temperature) if case.engine is not None and case.engine.liner_temperature else None
+
+
+def _liner_temperature_high(case):
+    return max(case.engine.liner_temperature) if case.engine is not None and case.engine.liner_temperature else None
+
+
 def _multiscale(path: str) -> Callable:
     """A ``[friction]`` value, checked only when the cycle uses the multi-scale model."""
     get = _get(path)
@@ -99,6 +107,11 @@ LIMITS = (
     Limit("cycle", "lubricant.viscosity", _get("lubricant.viscosity"), "Pa*s", "mPa*s", low=0.1, high=2000.0),
     Limit("cycle", "lubricant.density", _get("lubricant.density"), "kg/m^3", "kg/m^3", low=500.0, high=2000.0),
     Limit("cycle", "lubricant.bulk_modulus", _get("lubricant.bulk_modulus"), "Pa", "GPa", low=0.2, high=10.0),
+    Limit("cycle", "oil.supply", _get("oil.supply"), "m", "um", low=0.01, high=100.0),
+    Limit("cycle", "engine.liner_temperature", _liner_temperature_low, "K", "degC", low=-40.0,
+          what="lowest liner temperature"),
+    Limit("cycle", "engine.liner_temperature", _liner_temperature_high, "K", "degC", high=300.0,
+          what="highest liner temperature"),
     Limit("cycle", "surface.roughness", _get("surface.roughness"), "m", "um", low=0.001, high=20.0),
     Limit("cycle", "surface.modulus", _get("surface.modulus"), "Pa", "GPa", low=1.0, high=1000.0),
     Limit("cycle", "friction.fractal_roughness", _multiscale("friction.fractal_roughness"), "m", "nm", high=1e3),

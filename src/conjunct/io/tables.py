@@ -10,7 +10,7 @@ import numpy as np
 
 from conjunct.errors import InputError
 
-__all__ = ["read_columns", "read_pressure_trace", "read_profile"]
+__all__ = ["read_columns", "read_pressure_trace", "read_profile", "read_liner_temperature"]
 
 
 def read_columns(path: Path, columns: tuple[str, ...], parameter: str, *,
@@ -98,6 +98,23 @@ def read_pressure_trace(path: Path, parameter: str = "engine.cylinder_pressure")
         raise InputError(parameter, shown, "absolute pressures > 0 Pa",
                          f"data row {i + 1}: {p[i]:g} Pa at {a[i]:g} deg")
     return a, p
+
+
+def read_liner_temperature(path: Path, parameter: str = "engine.liner_temperature"):
+    """Liner temperature profile from a CSV with columns ``position_m,temperature_K``.
+
+    ``position_m`` is the ring's travel from its TDC position (m, + towards
+    the crankcase), strictly increasing; ``temperature_K`` the liner
+    temperature there (K, > 0). At least two rows.
+
+    Returns
+    -------
+    position, temperature : ndarray
+    """
+    cols = read_columns(path, ("position_m", "temperature_K"), parameter, min_rows=2)
+    z, t = cols["position_m"], cols["temperature_K"]
+    _check_increasing(z, "position_m", parameter, str(path))
+    return z, t
 
 
 def read_profile(path: Path, parameter: str = "ring.profile"):

@@ -187,20 +187,23 @@ def bdf2_cycle(residual, t_node, u_node, nsub, y_start, coef, out, monodromy):
     return 0
 
 
-def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what):
+def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what, positive=True):
     """Periodic state of a cycle map by shooting: Newton's method on y0 → Φ(y0).
 
     Each call ``cycle(y0, number)`` integrates one period from ``y0`` and
-    returns the states at its nodes (an array (2, n), the last column Φ(y0))
-    and the monodromy matrix M = ∂Φ/∂y0 (e.g. from `bdf2_cycle`). The next
+    returns the states at its nodes (an array (m, n), the last column Φ(y0))
+    and the monodromy matrix M = ∂Φ/∂y0 (m, m) (e.g. from `bdf2_cycle`), its
+    diagonal (m,) when the components are (taken as) uncoupled, or None when
+    the map has none (then every start is the plain iterate). The next
     start is the Newton update y0 + (I − M)⁻¹(Φ(y0) − y0) while the
     periodicity residual decreases and the update stays positive, else the
-    plain cycle-to-cycle iterate Φ(y0).
+    plain cycle-to-cycle iterate Φ(y0). A state of m components (the two
+    pressures of the gas flow, the cells of a liner oil film) is any size.
 
     Parameters
     ----------
     cycle : callable
-        ``(y0, number) -> (states, monodromy)``; raises `ConvergenceError`
+        ``(y0, number) -> (states, monodromy or None)``; raises `ConvergenceError`
         itself if its integration fails.
     y_start : array_like
         Start state of the first cycle (the state's unit).
@@ -211,6 +214,9 @@ def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what):
         (relative, dimensionless).
     what : str
         What the state is, for the error message.
+    positive : bool
+        The state is positive (pressures): a Newton update must be > 0; else
+        non-negative (a film thickness): ≥ 0.
 
     Returns
     -------
@@ -232,10 +238,13 @@ def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what):
         if residual <= tolerance:
             return states, cycles, residual
         following = end
-        if residual < previous:
+        if mono is not None and residual < previous:
             with np.errstate(all="ignore"):
-                newton = y + np.linalg.solve(np.eye(2) - mono, end - y)
-            if np.all(np.isfinite(newton)) and np.all(newton > 0.0):
+                if np.ndim(mono) == 1:
+                    newton = y + (end - y) / (1.0 - mono)
+                else:
+                    newton = y + np.linalg.solve(np.eye(y.size) - mono, end - y)
+            if np.all(np.isfinite(newton)) and np.all(newton > 0.0 if positive else newton >= 0.0):
                 following = newton
         previous = residual
         y = following

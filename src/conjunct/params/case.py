@@ -10,6 +10,7 @@ from conjunct.errors import InputError
 from conjunct.params.engine import Engine
 from conjunct.params.friction import FrictionModel
 from conjunct.params.lubricant import Lubricant
+from conjunct.params.oil import OilSupply, check_starvable
 from conjunct.params.rig import Reciprocator
 from conjunct.params.ring import Ring
 from conjunct.params.ring_pack import RingPack
@@ -30,7 +31,9 @@ class Case:
     instead of fractions of the cylinder pressure. ``friction`` names the model
     of the asperity load and boundary friction (default Greenwood–Tripp from
     ``surface``; or the multi-scale model of thesis ch. 9, whose islands take
-    E* = ``surface.modulus``).
+    E* = ``surface.modulus``). ``oil`` is the liner's oil supply: flooded
+    edges (default) or a starved inlet fed by the oil film on the liner; an
+    engine's ``liner_temperature`` sets the film temperature along the stroke.
     """
 
     kind: ClassVar[str] = "cycle"
@@ -45,6 +48,7 @@ class Case:
     rig: Reciprocator | None = None
     ring_pack: RingPack | None = None
     friction: FrictionModel = dataclasses.field(default_factory=FrictionModel)
+    oil: OilSupply = dataclasses.field(default_factory=OilSupply)
 
     def __post_init__(self):
         if (self.engine is None) == (self.rig is None):
@@ -52,6 +56,9 @@ class Case:
                              "exactly one of an [engine] or a [rig] section")
         if self.ring_pack is not None and self.rig is not None:
             raise InputError("gas_flow.model", "orifice-volume", "'scaled' for a rig (it has no ring pack)")
+        check_starvable(self.oil, self.solver.cavitation)
+        if self.engine is not None and not self.engine.isothermal:
+            self.lubricant.check_temperature(self.engine.liner_temperature)
         if self.friction.multiscale:
             self.friction.asperity(self.surface.modulus)  # H against E* (Jackson-Green range): names friction.*
 

@@ -37,6 +37,16 @@ class Engine:
         Where the trace came from (``"builtin:wiebe-2000rpm"`` or a CSV path).
     ambient_pressure : float
         Ambient (crankcase) pressure (Pa).
+    liner_temperature : tuple of float
+        Liner temperature (K) along the ring's travel: () = the lubricant's own
+        temperature everywhere (isothermal, the thesis); one value = uniform; two =
+        at the ring's TDC and BDC positions, linear in between; more = at
+        ``liner_temperature_position``, linear in between.
+    liner_temperature_position : tuple of float
+        Ring travel from its TDC position (m, + towards the crankcase) of each
+        value of a profile of more than two (increasing, within [0, 2r]).
+    liner_temperature_source : str
+        Where the profile came from (a CSV path, or "case file").
     """
 
     bore: float = quantity("m", low=0.0)
@@ -47,6 +57,9 @@ class Engine:
     trace_pressure: tuple[float, ...] = ()
     cylinder_pressure: str = ""
     ambient_pressure: float = quantity("Pa", low=0.0, default=101325.0)
+    liner_temperature: tuple[float, ...] = ()
+    liner_temperature_position: tuple[float, ...] = ()
+    liner_temperature_source: str = ""
 
     def __post_init__(self):
         check_fields(self, "engine.")
@@ -71,6 +84,41 @@ class Engine:
                              "absolute pressures > 0 Pa")
         object.__setattr__(self, "trace_angle", tuple(a.tolist()))  # Python floats: cheap to pickle
         object.__setattr__(self, "trace_pressure", tuple(p.tolist()))
+        self._check_liner_temperature()
+
+    def _check_liner_temperature(self):
+        from conjunct.validation import array
+
+        t = array("engine.liner_temperature", self.liner_temperature, "K", low=200.0, high=700.0, ndim=1)
+        z = array("engine.liner_temperature_position", self.liner_temperature_position, "m", low=0.0,
+                  high=2.0 * self.crank_radius * (1 + 1e-9), low_open=False, ndim=1)
+        if t.size > 2 or z.size:
+            if z.size != t.size:
+                raise InputError("engine.liner_temperature_position", list(z.tolist()),
+                                 f"{t.size} positions (m), one per liner temperature")
+            if np.any(np.diff(z) <= 0):
+                raise InputError("engine.liner_temperature_position", list(z.tolist()), "increasing positions (m)")
+        object.__setattr__(self, "liner_temperature", tuple(t.tolist()))
+        object.__setattr__(self, "liner_temperature_position", tuple(z.tolist()))
+
+    @property
+    def isothermal(self) -> bool:
+        """No liner temperature given: the lubricant's own temperature throughout."""
+        return not self.liner_temperature
+
+    def liner_temperature_at(self, position):
+        """Liner temperature (K) at ring positions (m from the ring's TDC position), linear between the given points.
+
+        Raises ValueError for an isothermal engine (no liner temperature).
+        """
+        t = self.liner_temperature
+        if not t:
+            raise ValueError("no liner temperature: the engine is isothermal")
+        z = np.asarray(position, float)
+        if len(t) == 1:
+            return np.full(z.shape, t[0])
+        where = self.liner_temperature_position or (0.0, 2.0 * self.crank_radius)
+        return np.interp(z, where, t)
 
     @property
     def speed_rpm(self) -> float:

@@ -14,7 +14,7 @@ import numpy as np
 from scipy import integrate, optimize
 
 __all__ = ["plane_slider_pressure", "parallel_squeeze_pressure", "swift_stieber", "SwiftStieberSolution",
-           "hertz_line_deflection_difference"]
+           "starved_slider", "StarvedSlider", "hertz_line_deflection_difference"]
 
 
 def plane_slider_pressure(x, x_inlet, x_outlet, h_inlet, h_outlet, viscosity, u_mean):
@@ -111,6 +111,67 @@ def swift_stieber(film, x_inlet, x_outlet, viscosity, u_mean, x_min=0.0):
     val, _ = integrate.quad(lambda s: (film(s) - hc) / film(s) ** 3, lo, hi, epsabs=0.0, epsrel=1e-11, limit=200)
     return SwiftStieberSolution(rupture=xc, peak_position=xp, peak_pressure=12.0 * viscosity * u_mean * val,
                                 flow=u_mean * hc)
+
+
+@dataclasses.dataclass(frozen=True)
+class StarvedSlider:
+    """Exact steady solution of a starved converging–diverging pad (Reynolds, meniscus at p = 0)."""
+
+    meniscus: float         # m, where the full film starts (p = 0)
+    rupture: float          # m, where p = dp/dx = 0 (h = h_c)
+    peak_pressure: float    # Pa, gauge
+    load: float             # N/m, ∫p dx
+
+    def inlet_fill(self, film, x_inlet):
+        """Liquid fraction of the gap at the inlet edge, h_c/h(x_inlet) (the Couette film θh = h_c)."""
+        return film(self.rupture) / film(x_inlet)
+
+
+def starved_slider(film, x_inlet, x_outlet, viscosity, u_mean, flow, x_min=0.0):
+    """The starved pad: a given flow enters, the full film runs from a meniscus to a Reynolds rupture.
+
+    Steady incompressible Reynolds equation dp/dx = 12 η u_m (h − h_c)/h³ with
+    h_c = q/u_m fixed by the offered flow q (m²/s). Upstream of the meniscus
+    x_m the gap is partly filled (the Couette film θh = h_c, p = 0); the film
+    ruptures where h = h_c on the diverging side (p = dp/dx = 0) and x_m solves
+    ∫_{x_m}^{x_c} (h − h_c)/h³ dx = 0 (the starved inlet of Jeng 1992 Part II and
+    of Wedeven, Evans & Cameron 1971 for EHL, with the meniscus at the
+    cavitation pressure). Raises ValueError if the flow floods the pad.
+
+    Parameters
+    ----------
+    film : callable
+        h(x) in m with its minimum at ``x_min``.
+    x_inlet, x_outlet : float
+        Edges (m), the inlet on either side.
+    viscosity : float
+        η (Pa·s).
+    u_mean : float
+        |entrainment speed| (m/s).
+    flow : float
+        Offered liquid flux q (m²/s), u_m h_min < q < u_m h(x_inlet).
+    """
+    hc = flow / u_mean
+
+    def integral(a, b):
+        lo, hi = sorted((a, b))
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", integrate.IntegrationWarning)
+            val, _ = integrate.quad(lambda s: (film(s) - hc) / film(s) ** 3, lo, hi, epsabs=0.0, epsrel=1e-12,
+                                    limit=200)
+        return val
+
+    xc = optimize.brentq(lambda s: film(s) - hc, *sorted((x_min, x_outlet)), xtol=1e-15, rtol=1e-14)
+    xp = optimize.brentq(lambda s: film(s) - hc, *sorted((x_inlet, x_min)), xtol=1e-15, rtol=1e-14)
+    # ∫_{x_m}^{x_c}: positive from the converging part upstream of x_p, negative between x_p and x_c
+    deficit = integral(xp, xc)
+    if integral(x_inlet, xp) < -deficit:
+        raise ValueError("the offered flow floods the pad")
+    xm = optimize.brentq(lambda s: integral(s, xp) + deficit, *sorted((x_inlet, xp)), xtol=1e-15, rtol=1e-14)
+    scale = 12.0 * viscosity * u_mean
+    pressure = lambda s: scale * integral(xm, s) if (s - xm) * (xc - s) > 0 else 0.0  # noqa: E731
+    load, _ = integrate.quad(pressure, *sorted((xm, xc)), epsabs=0.0, epsrel=1e-9, limit=200, points=[xp])
+    return StarvedSlider(meniscus=xm, rupture=xc, peak_pressure=scale * integral(xm, xp), load=load)
 
 
 def hertz_line_deflection_difference(x, half_width, peak_pressure, modulus):

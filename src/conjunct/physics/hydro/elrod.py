@@ -31,6 +31,15 @@ Deflection (eq. 2.9–2.10) is updated from the current pressure at every
 iteration; where that lagged update does not converge (strongly elastic
 squeeze films) the caller retries with the exact dense elastic Jacobian.
 
+A starved inlet (``Step.inlet_supply`` ≥ 0, Elrod model only) is offered a
+liquid flux q_s by the oil on the liner (Jeng 1992, Part II): if the flooded
+edge would take more, θ at the inlet edge node becomes the fill ratio
+θ_b = q_s/(|u_m| h_f) < 1 with h_f the film at the inlet face, so that the
+Couette flux u_m θ_b h_f entering the first cell is exactly q_s (a partly
+filled gap at the cavitation pressure; the full film forms downstream where
+the gap closes on the oil, the meniscus). θ_b follows the film at every Newton
+iteration, and the Jacobian uses the fixed Couette flux of that face.
+
 The Swift–Stieber (Reynolds) baseline solves the incompressible transient
 Reynolds equation with the complementarity P ≥ 0, R ≥ 0, P·R = 0 in the same
 universal variable: P = β max(φ, 0) and, in cavitated nodes, a slack
@@ -104,6 +113,8 @@ class Step(NamedTuple):
     flux_scale: float  #: q_ref (m²/s), scale of the mass residual
     theta_old: np.ndarray  #: (n,) θ at the previous time
     film_old: np.ndarray  #: (n,) film at the previous time (m)
+    inlet_supply: float = -1.0  #: liquid flux the inlet edge is offered (m²/s per unit width); < 0 = flooded
+    inlet_side: int = 0  #: the edge the supply is offered at: 0 = x[0] (u_m > 0), 1 = x[-1] (u_m < 0)
 
 
 class Newton(NamedTuple):
@@ -258,6 +269,13 @@ def residual_jacobian(phi, h, dx, model, step, state, bands, R, flow):
     P, k, dk, dkh = state[_P], state[_K], state[_DK], state[_DKH]
     lo, di, up, dRdh, bl, bd, bu = bands[_LO], bands[_DI], bands[_UP], bands[_DRDH], bands[_BL], bands[_BD], bands[_BU]
     up_left = u_m >= 0.0
+    # a starved inlet face carries the offered flux exactly (`_starve_inlet`)
+    fixed = -1
+    if mode == MODE_ELROD and step.inlet_supply >= 0.0:
+        if step.inlet_side == 0 and u_m > 0.0 and phi[0] < 0.0:
+            fixed = 0
+        elif step.inlet_side == 1 and u_m < 0.0 and phi[n - 1] < 0.0:
+            fixed = n - 2
     # face quantities and partial derivatives wrt the left (a) and right (b) node
     nf = n - 1
     dFa = np.empty(nf)
@@ -277,6 +295,13 @@ def residual_jacobian(phi, h, dx, model, step, state, bands, R, flow):
         else:
             th_up = 1.0
             c_up = 0.0
+        if f == fixed:
+            flow[f] = -kf * dP + (step.inlet_supply if up_left else -step.inlet_supply)
+            dFa[f] = -0.5 * dk[i] * dP + kf * s_a / dx
+            dFb[f] = -0.5 * dk[i + 1] * dP - kf * s_b / dx
+            dFha[f] = -0.5 * dkh[i] * dP
+            dFhb[f] = -0.5 * dkh[i + 1] * dP
+            continue
         flow[f] = -kf * dP + u_m * th_up * hf
         dFa[f] = -0.5 * dk[i] * dP + kf * s_a / dx + (c_up if up_left else 0.0)
         dFb[f] = -0.5 * dk[i + 1] * dP - kf * s_b / dx + (0.0 if up_left else c_up)
@@ -306,6 +331,28 @@ def residual_jacobian(phi, h, dx, model, step, state, bands, R, flow):
             r += q_ref * phi[i]
             di[m] += q_ref
         R[m] = r
+
+
+@numba.njit(cache=True)
+def _starve_inlet(phi, h, step):
+    """Set φ of a starved inlet edge node from the offered flux; return the inlet's θ (fill ratio).
+
+    θ_b = q_s/(|u_m| h_f), h_f the mean film of the inlet face (m), if below
+    the flooded edge's θ = 1 + φ_edge; else the flooded value. The step's
+    ``inlet_supply`` q_s (m²/s) is offered at ``inlet_side``; when the
+    entrainment does not run into that edge the edge is left flooded.
+    """
+    n = phi.size
+    left = step.inlet_side == 0
+    flooded = step.phi_left if left else step.phi_right
+    b, nb = (0, 1) if left else (n - 1, n - 2)
+    u = step.u_mean if left else -step.u_mean
+    cap = u * 0.5 * (h[b] + h[nb])
+    theta = 1.0 + flooded
+    if u > 0.0 and step.inlet_supply < cap * theta:
+        theta = step.inlet_supply / cap
+    phi[b] = theta - 1.0
+    return theta
 
 
 @numba.njit(cache=True)
@@ -415,6 +462,7 @@ def newton_step_kernel(phi, h0, grid, model, asperity, step, newton, out):
     q_ref, w_target = step.flux_scale, step.load
     phi[0] = step.phi_left
     phi[n - 1] = step.phi_right
+    starving = mode == MODE_ELROD and step.inlet_supply >= 0.0
     status = MAX_ITERATIONS
     res = np.inf
     lerr = 0.0
@@ -441,6 +489,8 @@ def newton_step_kernel(phi, h0, grid, model, asperity, step, newton, out):
                 defl[i] = acc
         for j in range(n):
             h_out[j] = h0 + hs[j] + defl[j]
+        if starving:
+            _starve_inlet(phi, h_out, step)
         residual_jacobian(phi, h_out, dx, model, step, state, bands, R, out.flow)
         res = 0.0
         for i in range(m):

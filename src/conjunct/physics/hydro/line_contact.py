@@ -65,7 +65,7 @@ def _check_grid(x, h):
 
 
 def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="elrod",
-                       dt=None, h_old=None, theta_old=None, initial_theta=None,
+                       dt=None, h_old=None, theta_old=None, initial_theta=None, inlet_supply=None,
                        tolerance=1e-10, max_iterations=200, raise_on_failure=False):
     """Solve the 1-D Reynolds/Elrod equation on a rigid gap.
 
@@ -94,6 +94,11 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         Time step (s) of one implicit step; ``h_old`` (m) and ``theta_old``
         the state at the previous time (``theta_old`` defaults to the full film).
         Ignored by ``"steady-elrod"``.
+    inlet_supply : float, optional
+        Liquid flux offered to the inlet edge (m²/s per unit width, ≥ 0), e.g.
+        |U|·h_l by an oil film h_l on the moving surface (U = 2u_m): the inlet
+        is starved (θ < 1 at its edge node) when the flooded edge would take
+        more (Elrod model only; see `elrod`). None: flooded.
     tolerance : float
         Newton tolerance on the mass residual scaled by h·(|u_m| + Δx/Δt) (dimensionless).
     raise_on_failure : bool
@@ -122,6 +127,11 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         inv_dt = 0.0
         h_old = h
         theta_old = np.ones(n)
+    if inlet_supply is not None:
+        if model.mode != elrod.MODE_ELROD:
+            raise InputError("inlet_supply", inlet_supply, "None (flooded) unless cavitation = 'elrod' or 'steady-elrod'")
+        if not math.isfinite(inlet_supply) or inlet_supply < 0:
+            raise InputError("inlet_supply", inlet_supply, "a liquid flux >= 0 m^2/s")
     phi = np.zeros(n) if initial_theta is None else np.array(initial_theta, float) - 1.0
     h_ref = float(np.mean(h))
     q_ref = h_ref * (max(abs(u_mean), 1e-6) + (dx * inv_dt if inv_dt else 0.0))
@@ -129,7 +139,8 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
     elrod.newton_step(
         phi, 0.0, elrod.make_grid(x, h), model, SMOOTH,
         elrod.Step(inv_dt, float(u_mean), elrod.boundary_phi(model, p_left), elrod.boundary_phi(model, p_right),
-                   0.0, q_ref, theta_old, h_old),
+                   0.0, q_ref, theta_old, h_old, -1.0 if inlet_supply is None else float(inlet_supply),
+                   0 if u_mean >= 0 else 1),
         elrod.Newton(False, float(tolerance), 1.0, int(max_iterations), False), out)
     info = out.info
     converged = int(info[0]) == elrod.CONVERGED

@@ -15,8 +15,28 @@ import numpy as np
 
 from conjunct.physics.hydro import elrod
 from conjunct.physics.mixed.asperity_table import SMOOTH
+from conjunct.physics.rheology import roelands_log_ratio
 
-__all__ = ["march_line_contact", "MarchResult"]
+__all__ = ["march_line_contact", "MarchResult", "MarchState"]
+
+
+@dataclasses.dataclass(eq=False)
+class MarchState:
+    """Where a march stands after its last step, to continue it (`march_line_contact` ``state``).
+
+    phi (θ − 1 of the last iterate), theta_old and h_old (θ and film (m) of
+    the last converged step), deflection (m), h0 (m), and the time (s) and
+    inputs (u_m m/s, load N/m, edge pressures Pa) of the last converged step;
+    ``time`` None before the first step.
+    """
+
+    phi: np.ndarray
+    theta_old: np.ndarray
+    h_old: np.ndarray
+    deflection: np.ndarray
+    h0: float
+    time: float | None = None
+    inputs: tuple = ()
 
 
 @dataclasses.dataclass(frozen=True, eq=False)
@@ -37,12 +57,13 @@ class MarchResult:
     flow: np.ndarray
     converged: np.ndarray
     iterations: np.ndarray
+    state: MarchState | None = None
 
 
 def march_line_contact(x, hs, times, u_mean, load, p_left, p_right, lubricant, *,
                        cavitation="elrod", influence=None, asperity=None,
                        tolerance=1e-9, load_tolerance=1e-3, max_iterations=60,
-                       h0_initial=1e-6, record_from=0, progress=None):
+                       h0_initial=1e-6, record_from=0, progress=None, viscosity=None, oil=None, state=None):
     """March the line contact through time with a load balance at every step.
 
     Parameters
@@ -77,10 +98,24 @@ def march_line_contact(x, hs, times, u_mean, load, p_left, p_right, lubricant, *
     record_from : int
         Index of the first step stored in the result (earlier steps warm up).
     progress : callable(done, total), optional
+    viscosity : (nt,) array, optional
+        η0 of each step (Pa·s), for a film whose temperature changes along the
+        stroke; the Roelands index Z of ``lubricant`` is kept (Roelands' own
+        temperature form, `conjunct.physics.rheology.roelands_z`). None: the
+        lubricant's η0 throughout.
+    oil : RingOilCoupling, optional
+        The oil on the liner (`conjunct.physics.hydro.liner`): each step's
+        inlet is offered what it brings (a starved inlet, `elrod`), and what
+        enters and leaves is booked back. None: flooded edges.
+    state : MarchState, optional
+        Continue from this state (a previous march's ``state``, updated in
+        place); the first of ``times`` then follows the state's time. None:
+        start from a steady solution at ``times[0]``.
 
     Returns
     -------
     MarchResult
+        Its ``state`` is where the march ended.
     """
     model, transient = elrod.film_model(lubricant, cavitation)
     x = np.asarray(x, float)
@@ -102,67 +137,86 @@ def march_line_contact(x, hs, times, u_mean, load, p_left, p_right, lubricant, *
         h0=np.empty(nrec), asperity_load=np.empty(nrec), load_error=np.empty(nrec),
         flow=np.empty((nrec, n - 1)), converged=np.zeros(nrec, bool), iterations=np.zeros(nrec, np.int64))
 
-    phi = np.zeros(n)
-    step_out = elrod.Output(film=np.empty(n), deflection=np.zeros(n), flow=np.empty(n - 1), info=np.zeros(6))
+    if state is None:
+        h0 = float(h0_initial)
+        state = MarchState(phi=np.zeros(n), theta_old=np.ones(n), h_old=h0 + hs.copy(), deflection=np.zeros(n), h0=h0)
+    phi, theta_old, h_old = state.phi, state.theta_old, state.h_old
+    step_out = elrod.Output(film=np.empty(n), deflection=state.deflection, flow=np.empty(n - 1), info=np.zeros(6))
     h_film, defl, info = step_out.film, step_out.deflection, step_out.info
-    h0 = float(h0_initial)
-    theta_old = np.ones(n)
-    h_old = h0 + hs.copy()
+    h0 = state.h0
+    models = None
+    if viscosity is not None:
+        eta = np.broadcast_to(np.asarray(viscosity, float), (nt,))
+        models = [model if e == model.viscosity else
+                  model._replace(viscosity=float(e), roelands_log_ratio=roelands_log_ratio(float(e))) for e in eta]
+    supply = -1.0
+    side = 0
 
-    def solve(inv_dt, ph, h0_guess, th_old, hh_old, u, w, pl, pr, max_it, dense=False):
+    def solve(k, inv_dt, ph, h0_guess, th_old, hh_old, u, w, pl, pr, max_it, dense=False):
         h_ref = max(h0_guess, 1e-9) + 0.5 * float(np.mean(hs))
         q_ref = h_ref * (max(abs(u), 1e-3) + dx * inv_dt)
         step = elrod.Step(float(inv_dt), float(u), elrod.boundary_phi(model, pl), elrod.boundary_phi(model, pr),
-                          float(w - p_c * width), float(q_ref), th_old, hh_old)
+                          float(w - p_c * width), float(q_ref), th_old, hh_old, supply, side)
         newton = elrod.Newton(True, float(tolerance), float(load_tolerance), int(max_it), bool(dense))
-        elrod.newton_step(ph, h0_guess, grid, model, asperity_arrays, step, newton, step_out)
+        elrod.newton_step(ph, h0_guess, grid, model if models is None else models[k], asperity_arrays, step, newton,
+                          step_out)
         return int(info[0]) == elrod.CONVERGED
 
     def advance(k, trial, parts, dense):
-        """Step k in ``parts`` sub-steps from the last converged step ``last``.
+        """Step k in ``parts`` sub-steps from the last converged step (``state.time``, ``state.inputs``).
 
         The inputs are interpolated linearly in time between the two; after a
         step that did not converge the history is that of the last converged one,
-        and so is the time step.
+        and so is the time step. Returns (converged, iterations, mean face flows).
         """
-        first = last < 0
-        before = k if first else last
-        inv_dt = 0.0 if (first or not transient) else parts / (times[k] - times[before])
+        first = state.time is None
+        before = (u_mean[k], load[k], p_left[k], p_right[k]) if first else state.inputs
+        inv_dt = 0.0 if (first or not transient) else parts / (times[k] - state.time)
         th_o, hh_o, h0_s = theta_old.copy(), h_old.copy(), h0
         count = 0
+        flows = np.zeros(n - 1)
         for j in range(1, parts + 1):
             f = j / parts
-            u, w, pl, pr = ((1 - f) * a[before] + f * a[k] for a in (u_mean, load, p_left, p_right))
-            ok = solve(inv_dt, trial, h0_s, th_o, hh_o, u, w, pl, pr,
+            u, w, pl, pr = ((1 - f) * b + f * a[k] for b, a in zip(before, (u_mean, load, p_left, p_right)))
+            ok = solve(k, inv_dt, trial, h0_s, th_o, hh_o, u, w, pl, pr,
                        max_iterations * (4 if first else 2 if parts > 1 else 1), dense)
             count += int(info[1])
+            flows += step_out.flow / parts
             if not ok:
-                return False, count
+                return False, count, flows
             h0_s = float(info[4])
             th_o[:] = 1.0 + trial
             hh_o[:] = h_film
-        return True, count
+        return True, count, flows
 
     # lagged deflection first (fast); then the exact elastic Jacobian; then sub-steps
     attempts = [(1, False)] + ([(1, True)] if use_defl else [])
     attempts += [(4, False)] + ([(4, True)] if use_defl else [])
-    last = -1  # index of the last converged step (-1: none yet, the first is solved steady)
     for k in range(nt):
         d_save = defl.copy()
         iterations = 0
-        for parts, dense in attempts[: (2 if use_defl else 1) if last < 0 else None]:
+        dt = 0.0 if state.time is None else times[k] - state.time
+        if oil is not None:
+            side = oil.side(k)
+            supply = oil.offer(k, dt) if dt > 0.0 else -1.0
+        for parts, dense in attempts[: (2 if use_defl else 1) if state.time is None else None]:
             trial = phi.copy()
             defl[:] = d_save
-            ok, count = advance(k, trial, parts, dense)
+            ok, count, flows = advance(k, trial, parts, dense)
             iterations += count
             if ok:
                 break
+        if oil is not None:
+            # fluxes into the film at the inlet and out at the trailing edge (m²/s); a failed step is booked
+            # with its last iterate, so that the oil stays accounted for (the step is flagged)
+            inflow, outflow = (flows[0], flows[-1]) if side == 0 else (-flows[-1], -flows[0])
+            oil.settle(k, dt, inflow, outflow)
         if ok:
-            last = k
             phi[:] = trial
             h0 = float(info[4])
             theta_old[:] = 1.0 + phi if transient else 1.0
             h_old[:] = h_film
+            state.time, state.inputs, state.h0 = float(times[k]), (u_mean[k], load[k], p_left[k], p_right[k]), h0
         else:
             defl[:] = d_save
         if k >= record_from:
@@ -174,9 +228,9 @@ def march_line_contact(x, hs, times, u_mean, load, p_left, p_right, lubricant, *
             out.h0[r] = info[4]
             out.asperity_load[r] = info[5]
             out.load_error[r] = info[3]
-            out.flow[r] = step_out.flow
+            out.flow[r] = flows
             out.converged[r] = ok
             out.iterations[r] = iterations
         if progress is not None:
             progress(k + 1, nt)
-    return out
+    return dataclasses.replace(out, state=state)
