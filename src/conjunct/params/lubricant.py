@@ -108,7 +108,7 @@ class Lubricant:
         if self.viscosity_temperature == "none":
             if self.temperature is None or np.any(t != self.temperature):
                 ref = "no stated temperature" if self.temperature is None else f"T_ref = {self.temperature:g} K"
-                raise InputError(parameter, f"{t.min():g}-{t.max():g} K" if t.size > 1 else float(t),
+                raise InputError(parameter, f"{t.min():g}-{t.max():g} K" if t.size > 1 else float(t.ravel()[0]),
                                  f"the lubricant's own temperature: lubricant {self.name!r} has {ref} and no "
                                  "viscosity-temperature law (lubricant.viscosity_temperature)")
         elif self.viscosity_temperature == "vogel" and np.any(t <= self.viscosity_parameters[2] + 10.0):

@@ -85,8 +85,9 @@ class LinerFilm:
     def take(self, a: float, b: float) -> float:
         """Remove the oil on [a, b] (m); return its volume per unit circumference (m²)."""
         idx, overlap = self._overlap(a, b)
-        taken = self.volume[idx] * (overlap / self.dz)
-        self.volume[idx] -= taken
+        remaining = self.volume[idx] * np.maximum(1.0 - overlap / self.dz, 0.0)
+        taken = self.volume[idx] - remaining
+        self.volume[idx] = remaining
         return float(taken.sum())
 
     def deposit(self, a: float, b: float, volume: float) -> None:
@@ -98,6 +99,11 @@ class LinerFilm:
         else:
             i = int(np.clip((a - self.z0) // self.dz, 0, self.volume.size - 1))
             self.volume[i] += volume
+
+    def cell_edge(self, z: float, upwards: bool) -> float:
+        """The cell boundary at or above (``upwards``) or at or below ``z`` (m)."""
+        k = (z - self.z0) / self.dz
+        return self.z0 + self.dz * (math.ceil(k) if upwards else math.floor(k))
 
     def restore(self, a: float, b: float, film: float) -> float:
         """Set the film on [a, b] (m) to ``film`` (m); return the volume added (m², < 0 if removed)."""
@@ -113,8 +119,8 @@ class RingOilCoupling:
 
     Supply model (the lower rings of the pack): each time the ring starts a
     stroke in a ``supply_direction`` (+1 down, towards the crankcase; −1 up;
-    0 both), the liner ahead of it over the rest of its travel is restored to
-    ``supply_film`` — on a down stroke the second and oil-control rings, which
+    0 both), the liner ahead of it over the rest of its travel (from the cell
+    at its leading edge) is restored to ``supply_film`` — on a down stroke the second and oil-control rings, which
     lead the top ring down the liner, have just metered the film there.
 
     At each step the inlet edge is offered the oil of the liner it sweeps
@@ -187,7 +193,9 @@ class RingOilCoupling:
                 self.bank = 0.0
             self.direction = direction
             if self.supply_direction in (0, direction):
-                ahead = z_prev + direction * self.half
+                # from the cell at the leading edge on: a partly restored cell would mix the supply
+                # with the empty liner under the ring, and the inlet would see a thinner film
+                ahead = self.liner.cell_edge(z_prev + direction * self.half, upwards=direction < 0)
                 end = self.liner.z0 + self.liner.dz * self.liner.volume.size
                 a, b = (ahead, end) if direction > 0 else (self.liner.z0, ahead)
                 self.supplied += self.liner.restore(a, b, self.supply_film)
