@@ -14,8 +14,8 @@ import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
 
-__all__ = ["plot_min_film", "plot_friction", "plot_cavitation", "plot_profiles",
-           "cycle_figures", "save_cycle_plots", "ZOOMS", "DEFAULT_PROFILE_ANGLES"]
+__all__ = ["plot_min_film", "plot_friction", "plot_cavitation", "plot_profiles", "plot_liner_film",
+           "plot_starvation_comparison", "cycle_figures", "save_cycle_plots", "ZOOMS", "DEFAULT_PROFILE_ANGLES"]
 
 #: zoom windows of the minimum-film plot (deg): BDC 180°, firing TDC 360°, BDC 540°
 ZOOMS = {"BDC 180°": (160.0, 200.0), "firing TDC 360°": (340.0, 380.0), "BDC 540°": (520.0, 560.0)}
@@ -155,6 +155,54 @@ def plot_shear(ds: xr.Dataset, angles: Sequence[float] = (270.0, 360.25, 370.0, 
     return fig
 
 
+def plot_liner_film(ds: xr.Dataset) -> Figure:
+    """The oil film on the liner h_l (µm) over crank angle and liner position (mm), and the inlet fill ratio.
+
+    For a starved cycle (``oil.supply`` a thickness): ``liner_film`` and
+    ``inlet_fill_ratio`` of `run_cycle`; the ring's face is drawn over the map.
+    """
+    a = _angle(ds)
+    z = ds["liner_position"].values * 1e3
+    fig = Figure(figsize=(9.0, 6.5), layout="constrained")
+    grid = fig.add_gridspec(2, 1, height_ratios=(3, 1))
+    ax = fig.add_subplot(grid[0])
+    mesh = ax.pcolormesh(a, z, ds["liner_film"].values.T * 1e6, shading="auto", cmap="viridis")
+    fig.colorbar(mesh, ax=ax, label="liner film h_l (µm)")
+    ax.set(xlim=(a[0], a[-1]), ylabel="liner position from the ring's TDC (mm)")
+    ax.invert_yaxis()
+    ax.set_xticks(np.arange(0.0, 721.0, 90.0))
+    fill = fig.add_subplot(grid[1], sharex=ax)
+    fill.plot(a, ds["inlet_fill_ratio"].values, color="C1")
+    fill.set(ylim=(0.0, 1.05), xlabel="crank angle (deg)", ylabel="inlet fill ratio θ")
+    fill.grid(alpha=0.3)
+    _title(fig, ds, "Oil on the liner")
+    return fig
+
+
+def plot_starvation_comparison(starved: xr.Dataset, flooded: xr.Dataset) -> Figure:
+    """Minimum film (µm) and friction (N) of a starved cycle against the flooded one, with the firing-TDC zoom."""
+    fig = Figure(figsize=(9.0, 6.0), layout="constrained")
+    grid = fig.add_gridspec(2, 3)
+    for row, (name, scale, label) in enumerate((("h_min", 1e6, "minimum film (µm)"),
+                                                ("friction", 1.0, "friction (N)"))):
+        ax = fig.add_subplot(grid[row, :2])
+        zoom = fig.add_subplot(grid[row, 2])
+        for ds, style, what in ((flooded, "-", "flooded"), (starved, "--", "starved")):
+            a, y = _angle(ds), ds[name].values * scale
+            ax.plot(a, y, style, label=what)
+            inside = (a >= 340.0) & (a <= 380.0)
+            zoom.plot(a[inside], y[inside], style)
+        ax.set(xlim=(0.0, 720.0), ylabel=label, xlabel="crank angle (deg)")
+        ax.set_xticks(np.arange(0.0, 721.0, 90.0))
+        zoom.set(xlim=(340.0, 380.0), title="firing TDC", xlabel="crank angle (deg)")
+        for a_ in (ax, zoom):
+            a_.grid(alpha=0.3)
+        if row == 0:
+            ax.legend()
+    _title(fig, starved, "Starved against flooded")
+    return fig
+
+
 #: file name -> figure function
 PLOTS = {"min_film.png": plot_min_film, "friction.png": plot_friction,
          "cavitation.png": plot_cavitation, "profiles.png": plot_profiles, "shear.png": plot_shear}
@@ -166,6 +214,8 @@ def cycle_figures(ds: xr.Dataset, *, profile_angles: Sequence[float] | None = No
     for name, plot in PLOTS.items():
         takes_angles = plot in (plot_profiles, plot_shear) and profile_angles
         out[name] = plot(ds, angles=tuple(profile_angles)) if takes_angles else plot(ds)
+    if "liner_film" in ds:
+        out["liner_film.png"] = plot_liner_film(ds)
     return out
 
 
