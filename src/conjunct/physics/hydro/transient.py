@@ -45,7 +45,8 @@ class MarchResult:
 
     theta (-), pressure (Pa absolute), film (m), h0 (m), asperity_load (N/m),
     load_error (-), flow (m²/s per unit width, liquid volume flux at the
-    cavitation density, per cell face), converged (bool), iterations (int).
+    cavitation density, per cell face; the mean over a step's sub-steps),
+    converged (bool), iterations (int); ``state`` where the march ended.
     """
 
     theta: np.ndarray
