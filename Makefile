@@ -3,7 +3,7 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 
-.PHONY: run test bench clean
+.PHONY: run test bench docs clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -33,8 +33,18 @@ run: $(VENV)/.installed $(VENV)/.numba-sources
 test: $(VENV)/.installed-test $(VENV)/.numba-sources
 	$(BIN)/python -m pytest -q
 
+# the documentation site into docs/_build/html: API reference, guide, the gallery executed (warnings are errors,
+# internal links checked); CONJUNCT_FAST=1 make docs runs the gallery at coarse settings
+$(VENV)/.installed-docs: pyproject.toml | $(BIN)/python
+	$(BIN)/python -m pip install -q -e '.[docs]'
+	touch $@ $(VENV)/.installed
+
+docs: $(VENV)/.installed-docs $(VENV)/.numba-sources
+	$(BIN)/sphinx-build -W --keep-going -q -b html docs docs/_build/html
+	@echo "docs: open docs/_build/html/index.html"
+
 bench: $(VENV)/.installed-test $(VENV)/.numba-sources
 	$(BIN)/python benchmarks/run_all.py
 
 clean:
-	rm -rf $(VENV) results .pytest_cache
+	rm -rf $(VENV) results .pytest_cache docs/_build docs/generated docs/auto_examples

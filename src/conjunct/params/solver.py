@@ -33,7 +33,7 @@ class SolverSettings:
     tolerance : float
         Newton tolerance on the scaled mass residual (dimensionless).
     load_tolerance : float
-        Load-balance tolerance |∫p dx + W_a − W| / W (dimensionless).
+        Load-balance tolerance abs(∫p dx + W_a − W)/W (dimensionless).
     max_iterations : int
         Newton iterations allowed per crank step.
     """

@@ -80,10 +80,10 @@ def piston_velocity(crank_angle_deg, crank_radius, rod_length, speed_rpm):
 
     u = dx/dt = ω r sin θ [1 + r cos θ / √(ℓ² − r² sin² θ)],   ω = 2πN/60
 
-    the time derivative of :func:`piston_position`. Positive when the piston
+    the time derivative of ``piston_position`` (same module). Positive when the piston
     moves away from the cylinder head (0° < θ < 180°, 360° < θ < 540°); zero at
     0°, 180°, 360°, 540°. The thesis eq. 2.22 is the first-order expansion in
-    r/ℓ of this expression (:func:`piston_velocity_first_order`).
+    r/ℓ of this expression (``piston_velocity_first_order``).
 
     Parameters
     ----------

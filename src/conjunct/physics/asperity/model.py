@@ -401,7 +401,7 @@ class Asperity:
         return pressure.hertz_pressure(r, a, self.radius, self.modulus)
 
     def regime(self, load) -> np.ndarray:
-        """Johnson–Greenwood adhesion-map regime at a given load (N): see :func:`maugis.adhesion_map`."""
+        """Johnson–Greenwood adhesion-map regime at a given load (N): see ``conjunct.physics.asperity.maugis.adhesion_map``."""
         if self.work_of_adhesion == 0.0:
             return np.full(np.shape(load), "hertz", dtype=object)
         lam = self._check_lambda()

@@ -163,8 +163,8 @@ def jackson_green_load(interference, radius, modulus, poisson, yield_strength):
 
         P = Pc {exp(−0.25 ω*^(5/12)) ω*^(3/2) + (4 H_G/(C S_y)) [1 − exp(−0.04 ω*^(5/9))] ω*},
 
-    with H_G from :func:`geometric_hardness` at a(ω) of
-    :func:`jackson_green_contact_radius`. Zero for ω ≤ 0.
+    with H_G from ``geometric_hardness`` at a(ω) of
+    ``jackson_green_contact_radius`` (same module). Zero for ω ≤ 0.
 
     Parameters
     ----------

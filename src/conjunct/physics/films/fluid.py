@@ -213,7 +213,7 @@ class HardSphereFluid:
 
         p_s = −kT H''(h) (Henderson & Lozada-Cassou 1986 with the Derjaguin
         relation; thesis eq. 8.20 in exact integral form).  Zero beyond the table
-        (at least 20 σ_max, where |p_s| has decayed by e^{−20σ/ξ}).
+        (at least 20 σ_max, where abs(p_s) has decayed by e^{−20σ/ξ}).
         """
         return self._curve("d2H", max_gap or 0.0, -self.kt)
 
@@ -238,7 +238,7 @@ class HardSphereFluid:
         eyring : str
             Shipped Eyring parameter set (data/films/eyring.toml).
         contact_area : float
-            A (m²) in eq. 8.25 (see :func:`eyring_solvation_shear`).
+            A (m²) in eq. 8.25 (see ``conjunct.physics.films.eyring.eyring_solvation_shear``).
 
         Returns
         -------

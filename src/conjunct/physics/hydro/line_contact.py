@@ -95,7 +95,7 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         the state at the previous time (``theta_old`` defaults to the full film).
         Ignored by ``"steady-elrod"``.
     tolerance : float
-        Newton tolerance on the mass residual scaled by h·(|u_m| + Δx/Δt) (dimensionless).
+        Newton tolerance on the mass residual scaled by h·(abs(u_m) + Δx/Δt) (dimensionless).
     raise_on_failure : bool
         Raise `ConvergenceError` instead of returning ``converged=False``.
 

@@ -308,7 +308,7 @@ def solve_point_contact(radius, separation, entrainment_speed, lubricant, *, loa
     Notes
     -----
     The Eyring laws are evaluated at 298.15 K, the Newton tolerance is 1e-8 (mass residual scaled by
-    h·Δy·(|U| + Δx/Δt + VΔx/h), film residual relative to the film scale), at most 60 iterations;
+    h·Δy·(abs(U) + Δx/Δt + VΔx/h), film residual relative to the film scale), at most 60 iterations;
     `solve_point_contact_with` takes these as arguments.
     """
     return solve_point_contact_with(radius, separation, entrainment_speed, lubricant, load=load, modulus=modulus,

@@ -98,7 +98,7 @@ def greenwood_tripp(n, lam):
     accuracy against adaptive quadrature: ≤ 4e-9 (near λ ≈ 6, where ``pbdv``
     changes method), ≤ 5e-13 elsewhere for n ≤ 4 and ≤ 4e-11 up to n = 12
     (docs/validation.md). Cost ≈ 4 µs per value (``pbdv`` is scalar
-    Fortran); in loops over a cycle use :func:`greenwood_tripp_tabulated`
+    Fortran); in loops over a cycle use ``greenwood_tripp_tabulated`` (same module)
     or the numba table (≈ 20 ns).
 
     Greenwood & Williamson, Proc. R. Soc. A 295 (1966) 300; Greenwood & Tripp,

@@ -152,7 +152,7 @@ class GaussianSurface:
     def from_topography(cls, topography) -> GaussianSurface:
         """McCool's GW surface of a measured or generated SurfaceTopography topography (heights in m).
 
-        The profile moments m_p = (1/2π) ∫ |q|^p C¹ᴰ(q) dq, p = 0, 2, 4, are those
+        The profile moments m_p = (1/2π) ∫ abs(q)^p C¹ᴰ(q) dq, p = 0, 2, 4, are those
         of SurfaceTopography's one-dimensional PSD of the profiles along x
         (``integrate_psd_from_profile``; a Hann window for non-periodic data),
         then `from_moments`.
