@@ -18,10 +18,13 @@ from conjunct.errors import InputError
 from conjunct.physics.films.empirical import chan_horn_pressure, solvation_parameters
 from conjunct.physics.films.fluid import HardSphereFluid
 
-__all__ = ["run_films", "wall_profiles", "binary_packing", "single_component_study", "binary_study", "concentration_study", "THESIS_GAPS"]
+__all__ = ["run_films", "wall_profiles", "binary_packing", "single_component_study", "binary_study", "concentration_study",
+           "thesis_studies", "THESIS_GAPS", "THESIS_PACKINGS"]
 
 #: gaps of the ch. 8 figures: 0–8 nm
 THESIS_GAPS = np.linspace(0.0, 8e-9, 801)
+#: packing fractions of the ch. 8 studies: η (one species) and η_tot (the binary), thesis §8.4
+THESIS_PACKINGS = (0.2, 0.4)
 #: how far from one wall the density profile and the bulk g(r) are drawn, in largest diameters
 _PROFILE_SPAN = 6.0
 
@@ -170,4 +173,27 @@ def concentration_study(total_packing, gap=1e-9, ratios=np.linspace(0.0, 1.0, 21
         coords={"r_w": ("r_w", np.asarray(ratios), {"units": "1"}), "species": [1, 2]},
     )
     out.attrs.update(study="thesis fig 8.10", total_packing=total_packing, gap_m=gap)
+    return out
+
+
+def thesis_studies(temperature=298.15, gaps=THESIS_GAPS) -> dict:
+    """Every study of thesis figures 8.4–8.10, as Datasets by name (``conjunct films --thesis-figures``).
+
+    For each η of `THESIS_PACKINGS`: ``single_eta<η>`` (figs 8.4–8.7,
+    `single_component_study`), ``binary_eta<η>`` (fig. 8.9, `binary_study`) and
+    ``concentration_eta<η>`` (fig. 8.10, `concentration_study`).
+
+    Parameters
+    ----------
+    temperature : float
+        T (K).
+    gaps : array_like
+        Wall-surface gaps h (m) of the curves over the gap.
+    """
+    out = {}
+    for eta in THESIS_PACKINGS:
+        tag = f"eta{eta:g}"
+        out[f"single_{tag}"] = single_component_study(eta, gaps=gaps, temperature=temperature)
+        out[f"binary_{tag}"] = binary_study(eta, gaps=gaps, temperature=temperature)
+        out[f"concentration_{tag}"] = concentration_study(eta, temperature=temperature)
     return out

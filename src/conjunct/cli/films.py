@@ -30,26 +30,15 @@ def _gap_items(text: str) -> list[str]:
 
 def _thesis(temperature: float, out: Path) -> None:
     """The studies of thesis figures 8.4-8.10 (`conjunct.cases.films`), their data and figures."""
-    from conjunct.cases import films as studies
+    from conjunct.cases.films import thesis_studies
     from conjunct.io.results import write_netcdf
     from conjunct.plotting import films as plots
     from conjunct.plotting import save_figures
 
-    figures, concentration = {}, []
-    for eta in (0.2, 0.4):
-        tag = f"eta{eta:g}"
-        single = studies.single_component_study(eta, temperature=temperature)
-        write_netcdf(out / f"single_{tag}.nc", single)
-        figures[f"fig8_4_{tag}.png"] = plots.correlations_figure(single)
-        for fig in ("8.5", "8.6", "8.7"):
-            figures[f"fig{fig.replace('.', '_')}_{tag}.png"] = plots.curve_figure(single, fig)
-        binary = studies.binary_study(eta, temperature=temperature)
-        write_netcdf(out / f"binary_{tag}.nc", binary)
-        figures[f"fig8_9_{tag}.png"] = plots.binary_figure(binary)
-        concentration.append(studies.concentration_study(eta, temperature=temperature))
-        write_netcdf(out / f"concentration_{tag}.nc", concentration[-1])
-    figures["fig8_10.png"] = plots.concentration_figure(concentration)
-    save_figures(figures, out, dpi=120)
+    studies = thesis_studies(temperature)
+    for name, ds in studies.items():
+        write_netcdf(out / f"{name}.nc", ds)
+    save_figures(plots.thesis_figures(studies), out, dpi=120)
 
 
 @click.command(name="films")

@@ -8,7 +8,7 @@ from __future__ import annotations
 from matplotlib.figure import Figure
 
 __all__ = ["correlations_figure", "curve_figure", "binary_figure", "concentration_figure", "films_figures",
-           "FIGURE_VARIABLES"]
+           "thesis_figures", "FIGURE_VARIABLES"]
 
 NM = 1e9
 #: figure number -> (variable, axis label, scale)
@@ -105,3 +105,18 @@ def films_figures(ds) -> dict:
     for fig in ("8.5", "8.6", "8.7"):
         out[f"fig{fig.replace('.', '_')}_{FIGURE_VARIABLES[fig][0]}.png"] = curve_figure(ds, fig)
     return out
+
+
+def thesis_figures(studies: dict) -> dict:
+    """Figures 8.4–8.10 of the thesis studies (`conjunct.cases.films.thesis_studies`), by PNG file name."""
+    figs = {}
+    for name, ds in studies.items():
+        kind, _, tag = name.partition("_")
+        if kind == "single":
+            figs[f"fig8_4_{tag}.png"] = correlations_figure(ds)
+            for fig in ("8.5", "8.6", "8.7"):
+                figs[f"fig{fig.replace('.', '_')}_{tag}.png"] = curve_figure(ds, fig)
+        elif kind == "binary":
+            figs[f"fig8_9_{tag}.png"] = binary_figure(ds)
+    figs["fig8_10.png"] = concentration_figure([ds for name, ds in studies.items() if name.startswith("concentration")])
+    return figs
