@@ -14,7 +14,21 @@ __all__ = ["InputError", "ConvergenceError", "did_you_mean"]
 
 
 class InputError(ValueError):
-    """Bad input: names the parameter, the value and what was expected."""
+    """Bad input: names the parameter, the value and what was expected.
+
+    A subclass of `ValueError`; the command line prints its message on one line and exits with status 2.
+
+    Parameters
+    ----------
+    parameter : str
+        The parameter or case key, e.g. ``"ring.crown_height"``.
+    value : object
+        The value given, as given (with its unit when it was a string).
+    expected : str
+        What was expected, with its unit or range, e.g. ``"a length (m)"``.
+    hint : str
+        Appended in parentheses, e.g. a "did you mean" suggestion.
+    """
 
     def __init__(self, parameter: str, value: object, expected: str, hint: str = ""):
         self.parameter = parameter

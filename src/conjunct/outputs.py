@@ -29,13 +29,20 @@ def write_outputs(ds: xr.Dataset, case, outdir: Path, *, plots: bool = True,
     Parameters
     ----------
     ds : xarray.Dataset
-        The result of `conjunct.run` (or of the kind's runner).
+        The result of `conjunct.run_case` (or of the kind's runner).
     case : Case, AsperityCase or FilmsCase
         The case that was run.
-    outdir : Path
+    outdir : Path or str
+        Output directory.
     plots : bool
+        Write the kind's figures as PNG.
     profile_angles : sequence of float, optional
         Crank angles (deg) of a cycle's profile plots.
+
+    Returns
+    -------
+    list of Path
+        The files written.
 
     Raises
     ------

@@ -156,7 +156,22 @@ def kind_of(case_or_result) -> Kind:
 
 
 def run_case(case, *, progress=None) -> xr.Dataset:
-    """Run a case of any kind; ``progress(done, total)`` is called by kinds that report it (cycles)."""
+    """Run a case of any kind and return its result, every variable in SI with its ``units``.
+
+    Parameters
+    ----------
+    case : Case, AsperityCase, FilmsCase, PointContactCase or RoughSurfaceCase
+        A case as `conjunct.load_case` reads it; its type names the kind.
+    progress : callable, optional
+        ``progress(done, total)``, called by the kinds that report it (cycles: crank steps; point contact:
+        separations).
+
+    Returns
+    -------
+    xarray.Dataset
+        The kind's result: a cycle over ``crank_angle`` (deg) and ``x`` (m), an asperity's curves, films over
+        ``gap`` (m), a point contact or a rough surface over ``separation`` (m).
+    """
     return kind_of(case).run(case, progress)
 
 

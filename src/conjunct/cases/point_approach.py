@@ -84,10 +84,13 @@ def point_contact_approach(radius, separations, entrainment_speed, lubricant, *,
     entrainment_speed : float
         U (m/s), eq. 7.4.
     lubricant : Lubricant
+        The fluid: η0 (Pa·s), α0 (1/Pa), ρ0 (kg/m³), p_c (Pa absolute).
     approach_speed : float
         V (m/s) > 0; the time step between gaps is Δh0/V.
-    modulus, solvation, hamaker, grid, extent, boundary_pressure, cavitation
-        As `solve_point_contact`; the extent defaults to that of the largest separation.
+    modulus, solvation, hamaker, grid, extent, boundary_pressure, cavitation : optional
+        As `solve_point_contact`: E* (Pa), the solvation law, A_h (J), nodes (nx, ny), the domain
+        (x_min, x_max, y_half, m), p_b (Pa absolute), the cavitation model; the extent defaults to that of the
+        largest separation.
 
     Returns
     -------

@@ -38,6 +38,7 @@ class AsperityCase:
         Largest approach covered (m); None: the larger of 10 Maugis approach
         units and 5 critical interferences.
     description : str
+        One line shown by ``conjunct cases``.
     """
 
     kind: ClassVar[str] = "asperity"

@@ -31,6 +31,29 @@ class Case:
     of the asperity load and boundary friction (default Greenwood–Tripp from
     ``surface``; or the multi-scale model of thesis ch. 9, whose islands take
     E* = ``surface.modulus``).
+
+    Parameters
+    ----------
+    name : str
+        Case name; names the default output directory.
+    engine : Engine or None
+        The fired engine (bore, crank, speed, cylinder-pressure trace), or None with a ``rig``.
+    ring : Ring
+        Face width, profile, tension and edge conditions.
+    lubricant : Lubricant
+        The oil (viscosity in Pa·s, density in kg/m³, ...).
+    surface : Surface
+        Roughness and boundary-friction parameters of the Greenwood–Tripp model.
+    solver : SolverSettings
+        Grid, crank step, cavitation model and tolerances.
+    description : str
+        One line shown by ``conjunct cases``.
+    rig : Reciprocator or None
+        A reciprocating rig instead of the engine.
+    ring_pack : RingPack or None
+        The ring pack of the orifice–volume gas-flow model (``[gas_flow]``), or None for the scaled land pressure.
+    friction : FrictionModel
+        The model of the asperity load and boundary friction (``[friction]``).
     """
 
     kind: ClassVar[str] = "cycle"

@@ -27,6 +27,7 @@ class FilmsCase:
     Parameters
     ----------
     name : str
+        Case name; names the default output directory.
     diameters : tuple of float
         Hard-sphere diameters σ_α (m).
     packing_fractions : tuple of float
@@ -44,6 +45,7 @@ class FilmsCase:
     compare : str
         Chan & Horn set (eq. 7.12) drawn beside p_s, or ``"none"``.
     description : str
+        One line shown by ``conjunct cases``.
     """
 
     kind: ClassVar[str] = "films"

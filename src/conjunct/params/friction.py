@@ -43,6 +43,8 @@ class FrictionModel:
     Parameters
     ----------
     model : {"greenwood-tripp", "multiscale"}
+        Greenwood–Tripp from the case's ``[surface]`` (chapter 2) or the multi-scale fractal model (§9.6); the
+        other fields are used by ``"multiscale"`` only.
     fractal_dimension : float
         D (dimensionless), 2 < D < 3.
     fractal_roughness : float
@@ -72,6 +74,8 @@ class FrictionModel:
     solvation_cutoff : float
         Largest asperity-level gap of the film's shear (m), in (0, 1 µm] (thesis §9.6: 10 nm).
     coupling : {"load-balance", "post-process"}
+        The load balance and the friction from the multi-scale table, or the thesis's procedure: the load
+        balance with Greenwood–Tripp and only the friction recomputed on that film.
     """
 
     model: str = "greenwood-tripp"

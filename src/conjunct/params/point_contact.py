@@ -27,7 +27,9 @@ class PointContactCase:
     Parameters
     ----------
     name : str
+        Case name; names the default output directory.
     lubricant : Lubricant
+        The fluid (``[lubricant]``): η0 (Pa·s), α0 (1/Pa), ρ0 (kg/m³), p_c (Pa absolute).
     radius : float
         R (m).
     entrainment_speed : float
@@ -63,6 +65,7 @@ class PointContactCase:
     keep_fields : bool
         Keep the 2-D fields of every step in ``point.nc``.
     description : str
+        One line shown by ``conjunct cases``.
     """
 
     kind: ClassVar[str] = "point_contact"

@@ -51,6 +51,8 @@ class Ring:
         edges at the lubricant's cavitation pressure: no pressure difference
         drives oil in from the edges, so oil enters the film only by
         entrainment from the flooded inlet (see docs/cases.md for why the thesis's results need it).
+    source : str
+        Where the ring data come from.
     """
 
     face_width: float = quantity("m", low=0.0)

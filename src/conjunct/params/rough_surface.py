@@ -37,31 +37,33 @@ class RoughSurfaceCase:
     Parameters
     ----------
     name : str
+        Case name; names the default output directory.
     surface : {"gaussian", "fractal"}
         A Greenwood–Williamson surface (`GaussianSurface`) or a Weierstrass–Mandelbrot one (`FractalSurface`).
     roughness, asperity_radius, asperity_density : float or None
         Gaussian: σ of the summit heights (m), summit radius R (m), summits per area n (1/m²).
     summit_offset : float
         Gaussian: mean summit height above the mean plane (m; 0 if unknown).
-    fractal_dimension, fractal_roughness, length, cutoff, gamma, ridges, seed, resolution :
+    fractal_dimension, fractal_roughness, length, cutoff, gamma, ridges, seed, resolution : float or int
         Fractal: D (–), G (m), L (m), L_s (m), γ (–), M (–), random seed, grid points per side.
     source : str
         Where the surface parameters come from (a shipped set, a topography file).
-    modulus, work_of_adhesion, equilibrium_spacing, poisson, hardness, shear_strength :
+    modulus, work_of_adhesion, equilibrium_spacing, poisson, hardness, shear_strength : float or None
         ``[material]``: the asperities' E* (Pa), Δγ (J/m²), z0 (m), ν, H (Pa), τ_a (Pa).
     solvation : str
         ``[film]``: "none", a Chan & Horn set or "hard-spheres" (the fluid below).
-    diameters, packing_fractions, wall_adsorption, temperature :
+    diameters, packing_fractions, wall_adsorption, temperature : tuple of float, float
         the hard-sphere fluid (m, –, kT, K) of "hard-spheres".
     hamaker : float
         A_h (J) of the van der Waals attraction.
     min_thickness : float or None
         thinnest film carrying load (m); None: the solvation law's default.
-    model, elastoplastic, unloading :
+    model, elastoplastic, unloading : str, bool, bool
         ``[study]``: the single-asperity model, plasticity, the unloading curve (Gaussian only).
-    separation_start, separation_stop, separations :
+    separation_start, separation_stop, separations : float or None, float or None, int
         the separations (m; None: −1σ to 4σ for a Gaussian, 0 to 3σ_rms for a fractal surface) and their number.
     description : str
+        One line shown by ``conjunct cases``.
     """
 
     kind: ClassVar[str] = "rough_surface"

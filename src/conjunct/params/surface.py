@@ -28,6 +28,8 @@ class Surface:
     modulus : float
         E*, composite elastic modulus of the pair (Pa),
         1/E* = (1−ν1²)/E1 + (1−ν2²)/E2.
+    source : str
+        Where the surface data come from.
     """
 
     roughness: float = quantity("m", low=0.0)

@@ -33,6 +33,11 @@ def chan_horn_pressure(h, amplitude, period, decay_length=None):
         a, oscillation period ≈ molecular diameter (m).
     decay_length : float, optional
         λ (m); defaults to ``period`` as in eq. 7.12.
+
+    Returns
+    -------
+    ndarray
+        p_s (Pa), positive = repulsive, of the shape of ``h``.
     """
     h = validation.array("h", h, "m", low=0.0, low_open=False)
     c = validation.positive("amplitude", amplitude, "Pa")
@@ -53,6 +58,11 @@ def van_der_waals_pressure(h, hamaker):
         Gap (m), > 0.
     hamaker : float
         Hamaker constant A_h (J), typically 1e-21–1e-19; the thesis uses 1.4e-20.
+
+    Returns
+    -------
+    ndarray
+        p_w (Pa), negative (attractive) for A_h > 0, of the shape of ``h``.
     """
     h = validation.array("h", h, "m", low=0.0, low_open=False)
     if np.any(h == 0):

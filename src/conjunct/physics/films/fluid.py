@@ -73,7 +73,7 @@ class HardSphereFluid:
     diameters : array_like
         Hard-sphere diameters σ_α (m); ratios must be p/q with q ≤ 12.
     packing_fractions : array_like
-        η_α = π ρ_α σ_α³/6, with 0 < Σ η_α < 0.6.
+        η_α = π ρ_α σ_α³/6 (dimensionless), with 0 < Σ η_α < 0.6.
     wall_adsorption : array_like, optional
         ε_α, adsorption energy of each species to the wall in units of kT
         (thesis eq. 8.17); None = hard walls.
