@@ -17,6 +17,10 @@ from matplotlib.figure import Figure
 
 __all__ = ["unmanaged_figures", "FigureScraper"]
 
+#: per example file, the figures already drawn (module level: the scraper sits in Sphinx's configuration,
+#: which is pickled with the environment, and a WeakSet does not pickle)
+_DRAWN: dict[str, weakref.WeakSet] = {}
+
 
 def unmanaged_figures(namespace: dict) -> list[Figure]:
     """Figures in ``namespace`` (and one level down in dicts, lists, tuples) that pyplot does not manage."""
@@ -43,16 +47,13 @@ def unmanaged_figures(namespace: dict) -> list[Figure]:
 class FigureScraper:
     """A sphinx-gallery image scraper for the unmanaged figures of an example (each one drawn once)."""
 
-    def __init__(self):
-        self._done: dict[str, weakref.WeakSet] = {}  # per example, the figures already drawn
-
     def __repr__(self):  # sphinx-gallery keys its cache on the repr of the configuration
         return "FigureScraper()"
 
     def __call__(self, block, block_vars, gallery_conf):
         from sphinx_gallery.scrapers import figure_rst
 
-        done = self._done.setdefault(block_vars["src_file"], weakref.WeakSet())
+        done = _DRAWN.setdefault(block_vars["src_file"], weakref.WeakSet())
         paths = []
         for fig, path in zip((f for f in unmanaged_figures(block_vars["example_globals"]) if f not in done),
                              block_vars["image_path_iterator"]):

@@ -61,3 +61,16 @@ def test_concentration_study_limits():
     ds = studies.concentration_study(0.2, ratios=np.array([0.0, 0.5, 1.0]))
     assert abs(ds.normalised_pressure.values[0]) == pytest.approx(1.0)
     assert ds.adsorbed_amount.values[0, 0] == 0.0 and ds.adsorbed_amount.values[-1, 1] == 0.0
+
+
+def test_thesis_figures_write_every_study_and_figure(tmp_path):
+    # conjunct films --thesis-figures: the studies of figs 8.4-8.10 (cases.films.thesis_studies) as netCDF and their
+    # figures (plotting.films.thesis_figures), the file names the command wrote before they moved there
+    rc = main(["films", "--thesis-figures", "--out", str(tmp_path)])
+    assert rc == 0
+    names = {p.name for p in tmp_path.iterdir()}
+    tags = ("eta0.2", "eta0.4")
+    assert {f"{kind}_{tag}.nc" for kind in ("single", "binary", "concentration") for tag in tags} <= names
+    assert {f"fig8_{n}_{tag}.png" for n in (4, 5, 6, 7, 9) for tag in tags} | {"fig8_10.png"} <= names
+    with xr.open_dataset(tmp_path / "binary_eta0.4.nc", engine="h5netcdf") as ds:
+        assert ds.attrs["total_packing"] == 0.4 and ds.sizes["r_w"] == 5
