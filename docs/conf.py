@@ -81,7 +81,7 @@ sphinx_gallery_conf = {
     "gallery_dirs": "auto_examples",
     "filename_pattern": r"/plot_",
     "within_subsection_order": "FileNameSortKey",
-    "image_scrapers": ("matplotlib", FigureScraper()),
+    "image_scrapers": (FigureScraper(), "matplotlib"),  # this order: see gallery_figures.FigureScraper
     "remove_config_comments": True,
     "download_all_examples": False,
     "show_memory": False,

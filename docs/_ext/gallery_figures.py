@@ -15,19 +15,19 @@ import weakref
 
 from matplotlib.figure import Figure
 
-__all__ = ["unmanaged_figures", "FigureScraper"]
+__all__ = ["all_figures", "unmanaged_figures", "FigureScraper"]
 
 #: per example file, the figures already drawn (module level: the scraper sits in Sphinx's configuration,
 #: which is pickled with the environment, and a WeakSet does not pickle)
 _DRAWN: dict[str, weakref.WeakSet] = {}
 
 
-def unmanaged_figures(namespace: dict) -> list[Figure]:
-    """Figures in ``namespace`` (and one level down in dicts, lists, tuples) that pyplot does not manage."""
+def all_figures(namespace: dict) -> list[Figure]:
+    """Figures in ``namespace`` (and one level down in dicts, lists, tuples), in order, each once."""
     found, seen = [], set()
 
     def add(value):
-        if isinstance(value, Figure) and value.canvas.manager is None and id(value) not in seen:
+        if isinstance(value, Figure) and id(value) not in seen:
             seen.add(id(value))
             found.append(value)
 
@@ -44,8 +44,17 @@ def unmanaged_figures(namespace: dict) -> list[Figure]:
     return found
 
 
+def unmanaged_figures(namespace: dict) -> list[Figure]:
+    """The figures of `all_figures` that pyplot does not manage (made with `matplotlib.figure.Figure`)."""
+    return [f for f in all_figures(namespace) if f.canvas.manager is None]
+
+
 class FigureScraper:
-    """A sphinx-gallery image scraper for the unmanaged figures of an example (each one drawn once)."""
+    """A sphinx-gallery image scraper for the unmanaged figures of an example (each one drawn once).
+
+    It must come before sphinx-gallery's matplotlib scraper: that one closes the pyplot figures it draws,
+    after which they look unmanaged; this one marks every pyplot figure it sees as drawn.
+    """
 
     def __repr__(self):  # sphinx-gallery keys its cache on the repr of the configuration
         return "FigureScraper()"
@@ -54,9 +63,14 @@ class FigureScraper:
         from sphinx_gallery.scrapers import figure_rst
 
         done = _DRAWN.setdefault(block_vars["src_file"], weakref.WeakSet())
+        new = []
+        for fig in all_figures(block_vars["example_globals"]):
+            if fig.canvas.manager is not None:
+                done.add(fig)  # pyplot's: the matplotlib scraper draws it
+            elif fig not in done:
+                new.append(fig)
         paths = []
-        for fig, path in zip((f for f in unmanaged_figures(block_vars["example_globals"]) if f not in done),
-                             block_vars["image_path_iterator"]):
+        for fig, path in zip(new, block_vars["image_path_iterator"]):
             done.add(fig)
             fig.savefig(path, dpi=90)
             paths.append(path)
