@@ -34,6 +34,31 @@ class Case:
     E* = ``surface.modulus``). ``oil`` is the liner's oil supply: flooded
     edges (default) or a starved inlet fed by the oil film on the liner; an
     engine's ``liner_temperature`` sets the film temperature along the stroke.
+
+    Parameters
+    ----------
+    name : str
+        Case name; names the default output directory.
+    engine : Engine or None
+        The fired engine (bore, crank, speed, cylinder-pressure trace), or None with a ``rig``.
+    ring : Ring
+        Face width, profile, tension and edge conditions.
+    lubricant : Lubricant
+        The oil (viscosity in Pa·s, density in kg/m³, ...).
+    surface : Surface
+        Roughness and boundary-friction parameters of the Greenwood–Tripp model.
+    solver : SolverSettings
+        Grid, crank step, cavitation model and tolerances.
+    description : str
+        One line shown by ``conjunct cases``.
+    rig : Reciprocator or None
+        A reciprocating rig instead of the engine.
+    ring_pack : RingPack or None
+        The ring pack of the orifice–volume gas-flow model (``[gas_flow]``), or None for the scaled land pressure.
+    friction : FrictionModel
+        The model of the asperity load and boundary friction (``[friction]``).
+    oil : OilSupply
+        The liner's oil supply (``[oil]``): flooded, or a supply film thickness in m.
     """
 
     kind: ClassVar[str] = "cycle"

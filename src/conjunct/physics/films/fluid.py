@@ -73,7 +73,7 @@ class HardSphereFluid:
     diameters : array_like
         Hard-sphere diameters σ_α (m); ratios must be p/q with q ≤ 12.
     packing_fractions : array_like
-        η_α = π ρ_α σ_α³/6, with 0 < Σ η_α < 0.6.
+        η_α = π ρ_α σ_α³/6 (dimensionless), with 0 < Σ η_α < 0.6.
     wall_adsorption : array_like, optional
         ε_α, adsorption energy of each species to the wall in units of kT
         (thesis eq. 8.17); None = hard walls.
@@ -213,7 +213,7 @@ class HardSphereFluid:
 
         p_s = −kT H''(h) (Henderson & Lozada-Cassou 1986 with the Derjaguin
         relation; thesis eq. 8.20 in exact integral form).  Zero beyond the table
-        (at least 20 σ_max, where |p_s| has decayed by e^{−20σ/ξ}).
+        (at least 20 σ_max, where abs(p_s) has decayed by e^{−20σ/ξ}).
         """
         return self._curve("d2H", max_gap or 0.0, -self.kt)
 
@@ -238,7 +238,7 @@ class HardSphereFluid:
         eyring : str
             Shipped Eyring parameter set (data/films/eyring.toml).
         contact_area : float
-            A (m²) in eq. 8.25 (see :func:`eyring_solvation_shear`).
+            A (m²) in eq. 8.25 (see ``conjunct.physics.films.eyring.eyring_solvation_shear``).
 
         Returns
         -------

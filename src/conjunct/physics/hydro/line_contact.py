@@ -100,7 +100,7 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         is starved (θ < 1 at its edge node) when the flooded edge would take
         more (Elrod model only; see `elrod`). None: flooded.
     tolerance : float
-        Newton tolerance on the mass residual scaled by h·(|u_m| + Δx/Δt) (dimensionless).
+        Newton tolerance on the mass residual scaled by h·(abs(u_m) + Δx/Δt) (dimensionless).
     raise_on_failure : bool
         Raise `ConvergenceError` instead of returning ``converged=False``.
 
