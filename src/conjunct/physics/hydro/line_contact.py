@@ -96,7 +96,7 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         Ignored by ``"steady-elrod"``.
     inlet_supply : float, optional
         Liquid flux offered to the inlet edge (m²/s per unit width, ≥ 0), e.g.
-        |U|·h_l by an oil film h_l on the moving surface (U = 2u_m): the inlet
+        abs(U)·h_l by an oil film h_l on the moving surface (U = 2u_m): the inlet
         is starved (θ < 1 at its edge node) when the flooded edge would take
         more (Elrod model only; see `elrod`). None: flooded.
     tolerance : float

@@ -21,7 +21,7 @@ and the liner moves at U = 2u_m. The oil leaving the trailing edge with the
 volume flux q_out (m²/s; the Couette flux u_m θh of the cavitated film, or
 the full-film flux) either stays on the ring face — at rest, so carrying no
 flux — or leaves with the liner at U. Mass conservation therefore puts all of
-q_out on the liner, as a film h_l = q_out/|U| behind the ring: for the
+q_out on the liner, as a film h_l = q_out/abs(U) behind the ring: for the
 cavitated Couette film of liquid thickness θh this is the film split
 θh/2 : θh/2 between liner and ring (the linear Couette profile carries θh at
 the mean speed U/2, i.e. θh/2 at U), the split Jeng (1992, Part II) and Tian
