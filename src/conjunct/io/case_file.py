@@ -181,6 +181,11 @@ def load_case(source: str | Path = DEFAULT_CASE, overrides: Iterable[str] = ()) 
         read as TOML if it parses, else as a string. Relative paths given here
         resolve against the current directory.
 
+    Returns
+    -------
+    Case or AsperityCase or FilmsCase or PointContactCase or RoughSurfaceCase
+        The validated case (SI values) of the kind its sections name.
+
     Raises
     ------
     InputError

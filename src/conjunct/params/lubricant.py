@@ -151,6 +151,19 @@ class Lubricant:
 def lubricant(name: str) -> Lubricant:
     """A shipped lubricant set by name (e.g. ``"sae5w30-120c"``; see `lubricant_names`); values in SI.
 
+    Parameters
+    ----------
+    name : str
+        The set's name (``conjunct/data/lubricants.toml``): ``"sae5w30-120c"``, ``"sae10w40-120c"``,
+        ``"omcts"``, … — each named after its source.
+
+    Returns
+    -------
+    Lubricant
+        Viscosity (Pa·s), pressure–viscosity coefficient (1/Pa), density (kg/m³), bulk modulus (Pa),
+        cavitation pressure (Pa), and, where shipped, its reference temperature (K) and
+        viscosity–temperature law.
+
     Raises
     ------
     InputError

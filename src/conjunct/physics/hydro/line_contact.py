@@ -94,6 +94,12 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         Time step (s) of one implicit step; ``h_old`` (m) and ``theta_old``
         the state at the previous time (``theta_old`` defaults to the full film).
         Ignored by ``"steady-elrod"``.
+    h_old : (n,) array, optional
+        Film (m) at the previous time, with ``dt``; default ``h``.
+    theta_old : (n,) array, optional
+        θ (dimensionless) at the previous time, with ``dt``; default 1 (full film).
+    initial_theta : (n,) array, optional
+        Newton's starting θ (dimensionless); default 1 (full film at the cavitation density).
     inlet_supply : float, optional
         Liquid flux offered to the inlet edge (m²/s per unit width, ≥ 0), e.g.
         abs(U)·h_l by an oil film h_l on the moving surface (U = 2u_m): the inlet
@@ -101,6 +107,8 @@ def solve_line_contact(x, h, u_mean, lubricant, *, p_left, p_right, cavitation="
         more (Elrod model only; see `elrod`). None: flooded.
     tolerance : float
         Newton tolerance on the mass residual scaled by h·(abs(u_m) + Δx/Δt) (dimensionless).
+    max_iterations : int
+        Most Newton iterations.
     raise_on_failure : bool
         Raise `ConvergenceError` instead of returning ``converged=False``.
 

@@ -167,6 +167,16 @@ class PointContactSolution:
         p_b (Pa).
     shear_viscous, shear_eyring : arrays
         Shear stresses (Pa) integrated into the friction components.
+    radius : float
+        Sphere radius R (m).
+    entrainment_speed : float
+        U (m/s).
+    cavitation : str
+        The cavitation model solved.
+    modulus : float or None
+        Composite E* (Pa); None when rigid.
+    message : str
+        Why Newton stopped, when not converged (else empty).
     """
 
     x: np.ndarray
