@@ -88,6 +88,25 @@ def test_oil_is_conserved_over_the_periodic_cycle(engine_cycles):
     assert float(ds.oil_taken.sum()) == pytest.approx(float(ds.oil_left.sum()), rel=0.05)
 
 
+def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycles, monkeypatch):
+    # Reference: the definition of the periodic state — plain cycle-to-cycle iterates (no
+    # extrapolation of the liner, the ring's film or the bank) continued to a 100× tighter tolerance
+    # (34 cycles at 0.5 µm, coarse). The accelerated default (1e-3) agrees to its tolerance in h_min
+    # and friction (measured 2e-5) in far fewer cycles (measured 12).
+    import conjunct.cases.liner_oil as liner_oil
+
+    real = liner_oil.periodic_orbit
+    monkeypatch.setattr(liner_oil, "periodic_orbit",
+                        lambda cycle, y0, **kw: real(lambda y, n: (cycle(y, n)[0], None), y0, **kw))
+    plain = run_cycle(load_case("thesis-ch2-2000rpm", COARSE + ['oil.supply="0.5 um"',
+                                                                "oil.periodic_tolerance=1e-5", "oil.cycles_max=60"]))
+    _, accelerated = engine_cycles
+    assert plain.attrs["oil_cycles_to_periodicity"] > 2 * accelerated.attrs["oil_cycles_to_periodicity"]
+    for name in ("h_min", "friction"):
+        a, b = accelerated[name].values, plain[name].values
+        assert np.max(np.abs(a - b)) <= 1e-3 * np.max(np.abs(b)), name
+
+
 def test_starved_film_is_thinner_and_friction_higher_at_the_reversals(engine_cycles):
     # Reference: the trends of Jeng (1992, Part II) — starvation thins the film and raises the
     # (boundary) friction where the ring reverses; compared at the firing TDC, the reversal of the

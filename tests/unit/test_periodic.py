@@ -65,3 +65,18 @@ def test_not_periodic_within_the_cycles_raises():
     _, cycle = _setup()
     with pytest.raises(ConvergenceError, match="test state not periodic after 1 cycles"):
         periodic_orbit(cycle, (1.0, 1.0), cycles_max=1, tolerance=1e-12, what="test state")
+
+
+def test_without_descent_the_update_is_taken_though_the_residual_grows():
+    # reference: the affine map y -> 1.5 y − 1 (fixed point y* = 2; plain iterates from 3 diverge). The first cycle offers no derivative; from the second the exact one (1.5) is offered
+    # while the residual has grown: descent=True rejects it (and the iterates diverge), descent=False
+    # takes it and lands on y* exactly.
+    def cycle(y, number):
+        end = 1.5 * y - 1.0
+        return np.column_stack([y, end]), (None if number == 1 else np.array([1.5]))
+
+    states, cycles, residual = periodic_orbit(cycle, [3.0], cycles_max=4, tolerance=1e-12, what="test",
+                                              descent=False)
+    assert cycles == 3 and states[0, -1] == pytest.approx(2.0, rel=1e-14)
+    with pytest.raises(ConvergenceError):
+        periodic_orbit(cycle, [3.0], cycles_max=4, tolerance=1e-12, what="test")

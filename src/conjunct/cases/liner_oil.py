@@ -9,10 +9,22 @@ state of the cycle map, and `conjunct.numerics.periodic.periodic_orbit`
 repeats cycles until that map is periodic. The supply rewrites the film
 ahead of the ring on each down stroke, so most of the liner forgets the last
 cycle at once; the slow part is the oil the ring leaves about its dead
-centres, which relaxes geometrically from cycle to cycle. It is accelerated by
-shooting on that slow mode (Steffensen–Aitken): after each plain cycle the
-ratio λ of successive changes of the film estimates the mode's eigenvalue and
-the next start is y + (Φ(y) − y)/(1 − λ).
+centres. At a thin supply (0.5 µm) the top dead centre is a reservoir that
+fills over many cycles: the liner cells under the ring at TDC and the film in
+the ring there (θ at its upper nodes) grow together at a nearly constant rate
+(the successive changes' ratio λ ≳ 1, not a geometric decay) until the inlet
+at TDC floods and the excess is scraped; then the map contracts fast (λ ≈ 0.2).
+So the slow state is not the liner alone: the ring's film content θ and the
+oil bank, carried from cycle to cycle, are moved with every extrapolated start
+(same factor as the liner's step), so the whole cycle map is extrapolated
+consistently. λ is the secant slope of the change along the last step,
+λ = 1 + (ΔΦ−Δy)·Δy/|Δy|² (after a plain cycle, the ratio of successive
+changes). After two plain cycles, 0 < λ < `SECANT_MAX`: Steffensen–Aitken,
+y + (Φ(y) − y)/(1 − λ), while the residual decreases; λ ≥ `SECANT_MAX` (filling):
+a forward step y + ω(Φ(y) − y), ω doubling from 2 up to `FORWARD_MAX` while the
+filling lasts — an overfilled reservoir spills within a cycle or two. The
+periodicity test is unchanged: the last cycle is a full cycle whose liner film
+repeats within the tolerance.
 """
 
 from __future__ import annotations
@@ -31,6 +43,8 @@ __all__ = ["ring_position", "starved_march", "oil_outputs", "LINER_RECORD_CELLS"
 LINER_RECORD_CELLS = 200
 #: the largest eigenvalue estimate of the cycle map's slow mode that is extrapolated (`starved_march`)
 SECANT_MAX = 0.95
+#: the largest forward step, in cycles of the filling's change (`starved_march`)
+FORWARD_MAX = 8.0
 #: the four strokes of a 720° record (engine names; a rig runs two of its cycles)
 STROKES = ("intake", "compression", "expansion", "exhaust")
 
@@ -101,7 +115,24 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
         """Oil held in the film (m² per circumference): Δx Σ θh over the interior (storage) cells."""
         return dx * float(np.sum(state.theta_old[1:-1] * state.h_old[1:-1]))
 
+    def ring_state():
+        """The carried state of the ring: θ of its film (last converged step) and the oil bank (m²)."""
+        return np.concatenate([state.theta_old, [coupling.bank]])
+
     def cycle(y, number):
+        last = found.get("last")
+        if last is not None and not np.array_equal(y, last["end"]):
+            # an extrapolated start y = y_prev + ω (Φ(y_prev) − y_prev): move the ring's film and
+            # bank by the same factor, θ kept in [0, 1] where the film was cavitated
+            change_prev = last["change"]
+            omega = float((y - last["y"]) @ change_prev) / max(float(change_prev @ change_prev), 1e-300)
+            moved = last["ring_start"] + omega * (last["ring_end"] - last["ring_start"])
+            cavitated = last["ring_end"][:-1] <= 1.0
+            theta = np.where(cavitated, np.clip(moved[:-1], 0.0, 1.0), state.theta_old)
+            state.phi[:] = np.where(cavitated, theta - 1.0, state.phi)
+            state.theta_old[:] = theta
+            coupling.bank = max(float(moved[-1]), 0.0)
+        ring_start = ring_state()
         liner.volume[:] = y * liner.dz
         first = number == 1
         index = np.arange(angles.size) if first else np.arange(n_warm, angles.size)
@@ -124,21 +155,29 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
         found["result"] = march(index, times[index] + (number - 1) * period, start, state, coupling, step_done)
         end = liner.film.copy()
         change = end - y
+        residual = float(np.max(np.abs(change)) / max(float(np.max(np.abs(y))), float(np.max(np.abs(end))), 1e-300))
         mono = None
-        last = found.get("last")
-        if last is not None and last[1] and np.array_equal(y, last[2]):
-            # Steffensen–Aitken on the dominant mode: after a plain iterate y_k = Φ(y_{k−1}), the
-            # ratio of successive changes estimates the slow eigenvalue λ of the cycle map's Jacobian,
-            # and the next start is y + (Φ(y) − y)/(1 − λ) (periodic_orbit, with ∂Φ/∂y ≈ λ I)
-            previous = last[0]
-            lam = float(change @ previous) / max(float(previous @ previous), 1e-300)
-            if 0.0 < lam < SECANT_MAX:
-                mono = np.full(y.size, lam)
-        found["last"] = (change, mono is None, end)
+        forward = 1.0
+        if last is not None:
+            step = y - last["y"]
+            ss = float(step @ step)
+            plain = np.array_equal(y, last["end"])  # y = Φ(y_prev): a plain iterate
+            if ss > 0.0:
+                # secant slope of the change along the last step (after a plain cycle, the ratio of
+                # successive changes): the slow eigenvalue λ of the cycle map's Jacobian
+                lam = 1.0 + float((change - last["change"]) @ step) / ss
+                if 0.0 < lam < SECANT_MAX and plain and residual < last["residual"]:
+                    mono = np.full(y.size, lam)  # Steffensen–Aitken: y + (Φ(y) − y)/(1 − λ)
+                elif lam >= SECANT_MAX:
+                    forward = min(2.0 * last["forward"], FORWARD_MAX)  # filling: y + ω (Φ(y) − y)
+                    mono = np.full(y.size, 1.0 - 1.0 / forward)
+        found["last"] = {"y": y.copy(), "change": change, "end": end, "forward": forward, "residual": residual,
+                         "ring_start": ring_start, "ring_end": ring_state()}
         return np.column_stack([y, end]), mono
 
     _, cycles, residual = periodic_orbit(cycle, np.full(LINER_CELLS, oil.supply), cycles_max=oil.cycles_max,
-                                         tolerance=oil.periodic_tolerance, what="liner oil film", positive=False)
+                                         tolerance=oil.periodic_tolerance, what="liner oil film", positive=False,
+                                         descent=False)
     record |= {"position": liner.positions.reshape(LINER_RECORD_CELLS, block).mean(axis=1),
                "start": found["start"], "cycles": cycles, "residual": residual}
     return found["result"], record

@@ -187,7 +187,7 @@ def bdf2_cycle(residual, t_node, u_node, nsub, y_start, coef, out, monodromy):
     return 0
 
 
-def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what, positive=True):
+def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what, positive=True, descent=True):
     """Periodic state of a cycle map by shooting: Newton's method on y0 → Φ(y0).
 
     Each call ``cycle(y0, number)`` integrates one period from ``y0`` and
@@ -217,6 +217,11 @@ def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what, positive=True
     positive : bool
         The state is positive (pressures): a Newton update must be > 0; else
         non-negative (a film thickness): ≥ 0.
+    descent : bool
+        True: the update is taken only while the periodicity residual
+        decreases. False: whenever the cycle returns one (the cycle's own
+        estimate decides, e.g. a forward step while a reservoir fills and the
+        residual grows, `conjunct.cases.liner_oil.starved_march`).
 
     Returns
     -------
@@ -238,7 +243,7 @@ def periodic_orbit(cycle, y_start, *, cycles_max, tolerance, what, positive=True
         if residual <= tolerance:
             return states, cycles, residual
         following = end
-        if mono is not None and residual < previous:
+        if mono is not None and (residual < previous or not descent):
             with np.errstate(all="ignore"):
                 if np.ndim(mono) == 1:
                     newton = y + (end - y) / (1.0 - mono)
