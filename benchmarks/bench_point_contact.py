@@ -85,9 +85,13 @@ def main() -> int:
         result["gauss_seidel_ratio"] = None
     result["gauss_seidel"] = gs
 
-    ok = (result["solve_s"] < TARGETS["solve_s"] and result["approach_s"] < TARGETS["approach_s"]
-          and result["approach_unconverged"] == 0 and result["deflection_512_s"] < TARGETS["deflection_512_s"]
-          and (result["gauss_seidel_ratio"] or 0) >= TARGETS["gauss_seidel_ratio"])
+    # the time targets, and (apart from them) whether every gap of the approach converged: the ch. 7
+    # case's steps below 1.4 nm do not (eq. 7.12 has no hard-core repulsion; docs/cases.md)
+    times_ok = (result["solve_s"] < TARGETS["solve_s"] and result["approach_s"] < TARGETS["approach_s"]
+                and result["deflection_512_s"] < TARGETS["deflection_512_s"]
+                and (result["gauss_seidel_ratio"] or 0) >= TARGETS["gauss_seidel_ratio"])
+    ok = times_ok and result["approach_unconverged"] == 0
+    result["time_targets_met"] = bool(times_ok)
     result["all_targets_met"] = bool(ok)
     out = pathlib.Path(__file__).parent / "results" / "point_contact.json"
     out.parent.mkdir(exist_ok=True)
@@ -97,7 +101,8 @@ def main() -> int:
     print(f"point contact: solve {result['solve_s'] * 1e3:.0f} ms (120x80), approach {result['approach_s']:.1f} s "
           f"({result['approach_unconverged']} of {result['approach_gaps']} gaps unconverged), deflection 512^2 "
           f"{result['deflection_512_s'] * 1e3:.1f} ms, Gauss-Seidel {gs.get('s', float('nan')):.1f} s at eps "
-          f"{chosen} -> {result['gauss_seidel_ratio'] or float('nan'):.0f}x; targets {'met' if ok else 'MISSED'}")
+          f"{chosen} -> {result['gauss_seidel_ratio'] or float('nan'):.0f}x; time targets {'met' if times_ok else 'MISSED'}"
+          + ("" if ok else f"; {result['approach_unconverged']} gaps of the approach unconverged"))
     return 0 if ok else 1
 
 
