@@ -144,7 +144,8 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
                 found["start"] = (np.asarray(coupling.counters()), content(), liner.total())
             r = done - 1 - start
             if r >= 0:
-                record["film"][r] = liner.film.reshape(LINER_RECORD_CELLS, block).mean(axis=1)
+                record["film"][r] = np.add.reduce(liner.volume.reshape(LINER_RECORD_CELLS, block), axis=1)
+                record["film"][r] *= 1.0 / (block * liner.dz)
                 record["counters"][r] = coupling.counters()
                 record["content"][r] = content()
             if progress is not None:

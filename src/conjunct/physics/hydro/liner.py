@@ -32,6 +32,7 @@ from __future__ import annotations
 
 import math
 
+import numba
 import numpy as np
 
 __all__ = ["LinerFilm", "RingOilCoupling"]
@@ -84,21 +85,11 @@ class LinerFilm:
 
     def take(self, a: float, b: float) -> float:
         """Remove the oil on [a, b] (m); return its volume per unit circumference (m²)."""
-        idx, overlap = self._overlap(a, b)
-        remaining = self.volume[idx] * np.maximum(1.0 - overlap / self.dz, 0.0)
-        taken = self.volume[idx] - remaining
-        self.volume[idx] = remaining
-        return float(taken.sum())
+        return _take(self.volume, self.z0, self.dz, float(a), float(b))
 
     def deposit(self, a: float, b: float, volume: float) -> None:
         """Spread ``volume`` (m²) uniformly over [a, b] (m); into the cell at ``a`` if [a, b] is empty."""
-        idx, overlap = self._overlap(min(a, b), max(a, b))
-        total = overlap.sum()
-        if total > 0.0:
-            self.volume[idx] += volume * (overlap / total)
-        else:
-            i = int(np.clip((a - self.z0) // self.dz, 0, self.volume.size - 1))
-            self.volume[i] += volume
+        _deposit(self.volume, self.z0, self.dz, float(a), float(b), float(volume))
 
     def cell_edge(self, z: float, upwards: bool) -> float:
         """The cell boundary at or above (``upwards``) or at or below ``z`` (m)."""
@@ -229,3 +220,47 @@ class RingOilCoupling:
         edge = self.half if self.side(k) == 0 else -self.half
         self.liner.deposit(z_prev + edge, z + edge, left)
         self.previous = z
+
+
+# the per-step exchanges in place (a step sweeps a cell or two: numpy's small-array overhead would
+# cost more than the arithmetic); the same cells and overlaps as `LinerFilm._overlap`
+
+@numba.njit(cache=True)
+def _cells(n, z0, dz, a, b):
+    """First and last+1 cell of the overlap of [a, b] with the liner (empty: i1 <= i0), and the clipped ends."""
+    a, b = max(a, z0), min(b, z0 + dz * n)
+    if b <= a:
+        return 0, 0, a, b
+    i0 = min(int((a - z0) / dz), n - 1)
+    i1 = min(int(math.ceil((b - z0) / dz)), n)
+    return i0, max(i1, i0 + 1), a, b
+
+
+@numba.njit(cache=True)
+def _take(volume, z0, dz, a, b):
+    i0, i1, a, b = _cells(volume.size, z0, dz, a, b)
+    taken = 0.0
+    for i in range(i0, i1):
+        left = z0 + dz * i
+        overlap = max(min(left + dz, b) - max(left, a), 0.0)
+        remaining = volume[i] * max(1.0 - overlap / dz, 0.0)
+        taken += volume[i] - remaining
+        volume[i] = remaining
+    return taken
+
+
+@numba.njit(cache=True)
+def _deposit(volume, z0, dz, a, b, amount):
+    lo, hi = min(a, b), max(a, b)
+    i0, i1, lo, hi = _cells(volume.size, z0, dz, lo, hi)
+    total = 0.0
+    for i in range(i0, i1):
+        left = z0 + dz * i
+        total += max(min(left + dz, hi) - max(left, lo), 0.0)
+    if total > 0.0:
+        for i in range(i0, i1):
+            left = z0 + dz * i
+            volume[i] += amount * (max(min(left + dz, hi) - max(left, lo), 0.0) / total)
+    else:
+        i = int(min(max((a - z0) // dz, 0.0), volume.size - 1))
+        volume[i] += amount
