@@ -107,6 +107,23 @@ def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycle
         assert np.max(np.abs(a - b)) <= 1e-3 * np.max(np.abs(b)), name
 
 
+def test_large_supply_on_the_engine_gives_the_flooded_down_strokes(engine_cycles):
+    # Reference: limiting case — a supply far above what the inlet takes (50 µm) floods the inlet of
+    # every down stroke, where the lower rings restore it, so those strokes are the flooded cycle's
+    # (measured: h_min and friction to 1e-14). The up strokes meet the ring's own film and stay
+    # starved (fill ratio ~0.003), which the flooded cycle does not represent (docs/validation.md).
+    flooded, _ = engine_cycles
+    fed = run_cycle(load_case("thesis-ch2-2000rpm", COARSE + ['oil.supply="50 um"']))
+    for lo, hi in ((0.0, 180.0), (360.0, 540.0)):
+        down = dict(crank_angle=slice(lo, hi))
+        assert float(fed.inlet_fill_ratio.sel(**down).min()) == 1.0
+        for name in ("h_min", "friction"):
+            a, b = fed[name].sel(**down).values, flooded[name].sel(**down).values
+            assert np.max(np.abs(a - b)) <= 1e-9 * np.max(np.abs(b)), (name, lo)
+    up = dict(crank_angle=slice(180.0, 360.0))
+    assert float(fed.inlet_fill_ratio.sel(**up).min()) < 0.5
+
+
 def test_starved_film_is_thinner_and_friction_higher_at_the_reversals(engine_cycles):
     # Reference: the trends of Jeng (1992, Part II) — starvation thins the film and raises the
     # (boundary) friction where the ring reverses; compared at the firing TDC, the reversal of the
