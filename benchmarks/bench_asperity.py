@@ -12,14 +12,12 @@ Writes benchmarks/results/asperity.json; exits 1 if a target is missed.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 
 import numpy as np
 
-from _timing import best_of
+from _timing import best_of, write_results
 
 TARGET_S = 1.0
 N = 1_000_000
@@ -46,9 +44,7 @@ def main() -> int:
     results["md_curve_solve_s"] = best_of(lambda: (maugis.md_curve.cache_clear(), maugis.md_curve(0.2314)), 3)
     results["md_pull_off_s"] = best_of(lambda: (maugis.md_curve.cache_clear(), maugis.md_pull_off(0.2314)), 3)
 
-    out = pathlib.Path(__file__).parent / "results" / "asperity.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps(results, indent=2))
+    write_results("asperity", results)
     worst = max(max(results["warm_s"].values()), max(results["cold_s"].values()))
     print("   10^6 approaches, warm (cold) s: " + ", ".join(
         f"{k} {results['warm_s'][k]:.3f} ({results['cold_s'][k]:.3f})" for k in cases)

@@ -13,13 +13,14 @@ Writes benchmarks/results/cycle.json.
 
 from __future__ import annotations
 
-import json
 import os
 import pathlib
 import subprocess
 import sys
 import tempfile
 import time
+
+from _timing import write_results
 
 HERE = pathlib.Path(__file__).parent
 SRC = HERE.parent / "src" / "conjunct"
@@ -73,8 +74,7 @@ def main() -> int:
         "numba_cache_files_cleared": removed,
         "cpu_count": os.cpu_count(),
     }
-    (HERE / "results").mkdir(exist_ok=True)
-    (HERE / "results" / "cycle.json").write_text(json.dumps(figures, indent=2))
+    write_results("cycle", figures)
     print(f"   solver {figures['solver_time_s']:.3f} s (target 1 s), Newton {iters_mean:.2f}/step "
           f"(max {iters_max}); conjunct run {warm:.2f} s warm, {cold:.2f} s cold (target 10 s)")
     ok = figures["solver_time_s"] < 1.0 and warm < 10.0

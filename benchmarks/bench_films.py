@@ -9,14 +9,12 @@ Writes benchmarks/results/films.json; exits 1 if a target is missed.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 
 import numpy as np
 
-from _timing import best_of
+from _timing import best_of, write_results
 
 from conjunct import HardSphereFluid
 from conjunct.physics.films.fmt_reference import feos_available, feos_solvation_pressure
@@ -51,11 +49,7 @@ def main() -> int:
         ok = False
     result["targets"] = TARGETS
     result["all_targets_met"] = bool(ok)
-    out = pathlib.Path(__file__).parent / "results" / "films.json"
-    out.parent.mkdir(exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=2))
-    tmp.replace(out)
+    write_results("films", result)
     speed = result.get("speedup_vs_feos")
     print(f"films: single {single * 1e3:.1f} ms, binary {binary * 1e3:.1f} ms (300 gaps); feos "
           f"{result['feos_single_s'] or float('nan'):.2f} s -> {speed or float('nan'):.0f}x; "

@@ -12,14 +12,12 @@ Writes benchmarks/results/gasflow.json; exits 1 if the target is missed.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 
 import numpy as np
 
-from _timing import best_of_with_result
+from _timing import best_of_with_result, write_results
 
 TARGET_S = 0.2
 
@@ -51,11 +49,7 @@ def main() -> int:
         "orifice_mass_flow_1e6_s": orifice_s,
         "blow_by_rate_L_per_min": float(ds.blow_by_rate),
     }
-    out = pathlib.Path(__file__).parent / "results" / "gasflow.json"
-    out.parent.mkdir(exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(results, indent=2))
-    tmp.replace(out)
+    write_results("gasflow", results)
     print(f"   ring-pack periodic solution {warm * 1e3:.1f} ms warm ({cold * 1e3:.0f} ms cold), "
           f"{cycles} cycles, {warm / cycles * 1e3:.2f} ms per cycle; 10^6 orifice flows "
           f"{orifice_s * 1e3:.0f} ms; target {TARGET_S:.1f} s")

@@ -8,15 +8,13 @@ benchmarks/results/bench_greenwood_tripp.json.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 
 import numba
 import numpy as np
 
-from _timing import best_of
+from _timing import best_of, write_results
 
 from conjunct.physics import combustion
 from conjunct.physics.mixed import (
@@ -71,9 +69,7 @@ def main() -> int:
         "builtin_trace_first_call_s": traces,
         "targets": {"builtin_trace_s": TRACE_TARGET_S, "table_lookup_ns": LOOKUP_TARGET_NS},
     }
-    out = pathlib.Path(__file__).parent / "results" / "bench_greenwood_tripp.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps(results, indent=2))
+    write_results("bench_greenwood_tripp", results)
     worst = max(traces.values())
     print(f"   exact F_5/2 {results['exact_F52_ns_per_value']:.0f} ns/value, "
           f"table lookup {results['table_lookup_ns_per_call']:.1f} ns/call, "

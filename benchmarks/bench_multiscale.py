@@ -17,13 +17,12 @@ Writes benchmarks/results/multiscale.json; exits 1 if a target is missed.
 from __future__ import annotations
 
 import dataclasses
-import json
 import os
-import pathlib
 import sys
 import time
 
-HERE = pathlib.Path(__file__).parent
+from _timing import write_results
+
 TARGETS = {"table_build_s": 2.0, "cycle_time_ratio": 1.5}
 
 
@@ -78,8 +77,7 @@ def main() -> int:
         "converged_steps": {k: f"{v[1]}/{v[2]}" for k, v in steps.items()},
         "cpu_count": os.cpu_count(),
     }
-    (HERE / "results").mkdir(exist_ok=True)
-    (HERE / "results" / "multiscale.json").write_text(json.dumps(figures, indent=2))
+    write_results("multiscale", figures)
     print(f"   table {warm:.3f} s (target 2 s; the first in this process, with the fluid's OZ-PY solve and any "
           f"numba compilation left by a cleared cache, {first:.3f} s); cycle solver multiscale "
           f"{best['multiscale']:.3f} s vs Greenwood-Tripp {best['greenwood-tripp']:.3f} s: ratio {ratio:.2f} "

@@ -16,14 +16,12 @@ Writes benchmarks/results/point_contact.json; exits 1 if a target is missed.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 
 import numpy as np
 
-from _timing import best_of, best_of_with_result
+from _timing import best_of, best_of_with_result, write_results
 
 TARGETS = {"solve_s": 0.2, "approach_s": 10.0, "deflection_512_s": 0.05, "gauss_seidel_ratio": 50.0}
 GRID = (120, 80)
@@ -93,11 +91,7 @@ def main() -> int:
     ok = times_ok and result["approach_unconverged"] == 0
     result["time_targets_met"] = bool(times_ok)
     result["all_targets_met"] = bool(ok)
-    out = pathlib.Path(__file__).parent / "results" / "point_contact.json"
-    out.parent.mkdir(exist_ok=True)
-    tmp = out.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(result, indent=2))
-    tmp.replace(out)
+    write_results("point_contact", result)
     print(f"point contact: solve {result['solve_s'] * 1e3:.0f} ms (120x80), approach {result['approach_s']:.1f} s "
           f"({result['approach_unconverged']} of {result['approach_gaps']} gaps unconverged), deflection 512^2 "
           f"{result['deflection_512_s'] * 1e3:.1f} ms, Gauss-Seidel {gs.get('s', float('nan')):.1f} s at eps "

@@ -16,15 +16,13 @@ target is missed.
 
 from __future__ import annotations
 
-import json
-import pathlib
 import sys
 import time
 import warnings
 
 import numpy as np
 
-from _timing import best_of
+from _timing import best_of, write_results
 
 TARGETS = {"statistical_200_s": 0.05, "fractal_1024_s": 1.0, "fractal_contact_100_at_512_s": 2.0}
 
@@ -95,9 +93,7 @@ def main() -> int:
         results["bem"] = {"grid": 512, "per_separation_s": loads, "mean_per_separation_s": mean,
                           "estimated_100_separations_s": 100 * mean}
 
-    out = pathlib.Path(__file__).parent / "results" / "rough.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps(results, indent=2))
+    write_results("rough", results)
     missed = [k for k, target in TARGETS.items() if results["warm_s"][k] >= target]
     bem = results["bem"]
     bem_text = (f"; BEM 512^2 {bem['mean_per_separation_s']:.2f} s per separation "

@@ -14,10 +14,7 @@ starved_vs_flooded.png (`conjunct.plotting.cycle`) into benchmarks/results/.
 
 from __future__ import annotations
 
-import json
-import pathlib
-
-HERE = pathlib.Path(__file__).parent
+from _timing import write_results
 
 
 def _best(case):
@@ -56,9 +53,7 @@ def main() -> int:
     t_both, both = _best(load_case("thesis-ch2-2000rpm-starved"))
     figures["builtin_starved_case"] = {"solver_time_s": t_both, "ratio_to_flooded": t_both / flooded_time,
                                        "cycles_to_periodicity": both.attrs["oil_cycles_to_periodicity"]}
-    out = HERE / "results"
-    out.mkdir(exist_ok=True)
-    (out / "starvation.json").write_text(json.dumps(figures, indent=2))
+    out = write_results("starvation", figures).parent
     save_figures({"liner_film.png": plot_liner_film(starved),
                   "starved_vs_flooded.png": plot_starvation_comparison(starved, flooded)}, out)
     for supply, f in figures["starved"].items():

@@ -24,7 +24,6 @@ Writes benchmarks/results/sweep.json.
 
 from __future__ import annotations
 
-import json
 import os
 import pathlib
 import resource
@@ -36,7 +35,8 @@ import time
 
 import numpy as np
 
-HERE = pathlib.Path(__file__).parent
+from _timing import write_results
+
 CASE = "thesis-ch2-2000rpm"
 SPEEDS = "engine.speed=" + ",".join(f"{n}rpm" for n in range(1500, 2700, 150))  # 8 points
 TARGET = 0.65
@@ -118,9 +118,7 @@ def main() -> int:
         # the machine is shared: the 1-min load average around the timed runs (2 cores)
         "load_average_1min": [round(load_before, 2), round(os.getloadavg()[0], 2)],
     }
-    out = HERE / "results" / "sweep.json"
-    out.parent.mkdir(exist_ok=True)
-    out.write_text(json.dumps(result, indent=2) + "\n")
+    write_results("sweep", result)
     print(f"sweep: 8 points, serial {t_serial:.2f} s, 2-worker LocalCluster {t_dask:.2f} s, ratio {ratio:.2f} "
           f"(target <= {TARGET}; median ratio {result['median_ratio']:.2f}); with {LONG[1]}: serial "
           f"{min(times['serial_long']):.2f} s, LocalCluster {min(times['dask_long']):.2f} s, ratio "
