@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import flag_errors
+from conjunct.cli.shortcut import FlagOverrides, flag_errors
 
 DEFAULT_CASE = "thesis-ch6-asperity"
 MODELS = ("hertz", "jkr", "dmt", "md")
@@ -57,16 +57,14 @@ def command(case, model, poisson, elastoplastic, overrides, plots, outdir, **val
     from conjunct.cli.run import run_and_report
     from conjunct.io.case_file import load_case
 
-    items, flags = list(overrides), {}
+    o = FlagOverrides(overrides)
     for name, text in {**values, "poisson": poisson}.items():
-        if text is not None:
-            items.append(f"{_key(name)}={text}")
-            flags[_key(name)] = "--" + name.replace("_", "-")
+        o.put(_key(name), text, "--" + name.replace("_", "-"))
     if model is not None:
-        items.append(f"study.model={model.lower()}")
+        o.items.append(f"study.model={model.lower()}")
     if elastoplastic:
-        items.append("study.elastoplastic=true")
-        flags["asperity.hardness"] = "--hardness"
-    with flag_errors(flags):
-        params = load_case(case, items)
+        o.items.append("study.elastoplastic=true")
+        o.flags["asperity.hardness"] = "--hardness"
+    with flag_errors(o.flags):
+        params = load_case(case, o.items)
     run_and_report(params, outdir, plots=plots)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import flag_errors, quoted_list, split_list
+from conjunct.cli.shortcut import FlagOverrides, flag_errors, quoted_list, split_list
 from conjunct.errors import InputError
 
 DEFAULT_CASE = "thesis-ch8-films"
@@ -68,23 +68,18 @@ def command(case, diameters, packing, adsorption, gap, points, temperature, comp
     from conjunct.cli.run import run_and_report
     from conjunct.io.case_file import load_case
 
-    items, flags = list(overrides), {}
-    for flag, key, text in (("--diameters", "films.diameters", diameters), ("--packing", "films.packing_fractions",
-                                                                           packing),
+    o = FlagOverrides(overrides)
+    for flag, key, text in (("--diameters", "films.diameters", diameters),
+                            ("--packing", "films.packing_fractions", packing),
                             ("--adsorption", "films.wall_adsorption", adsorption)):
-        if text is not None:
-            items.append(f"{key}={quoted_list(split_list(flag, text))}")
-            flags[key] = flag
+        o.put(key, None if text is None else quoted_list(split_list(flag, text)), flag)
     if gap is not None:
-        items += _gap_items(gap)
-        flags |= {"study.gap_start": "--gap", "study.gap_stop": "--gap"}
-    for flag, key, value in (("--points", "study.gaps", points), ("--temperature", "films.temperature", temperature),
-                             ("--compare", "study.compare", compare)):
-        if value is not None:
-            items.append(f"{key}={value}")
-            flags[key] = flag
-    with flag_errors(flags):
-        params = load_case(case, items)
+        o.items += _gap_items(gap)
+        o.flags |= {"study.gap_start": "--gap", "study.gap_stop": "--gap"}
+    o.put_all((("--points", "study.gaps", points), ("--temperature", "films.temperature", temperature),
+               ("--compare", "study.compare", compare)))
+    with flag_errors(o.flags):
+        params = load_case(case, o.items)
     out = Path(out_dir)
     if thesis_figures:
         out.mkdir(parents=True, exist_ok=True)

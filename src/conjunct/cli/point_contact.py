@@ -14,7 +14,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import flag_errors
+from conjunct.cli.shortcut import FlagOverrides, flag_errors
 from conjunct.errors import InputError
 
 DEFAULT_CASE = "thesis-ch7-omcts"
@@ -67,24 +67,21 @@ def command(case, radius, speed, approach, solvation, gaps, grid, modulus, hamak
     from conjunct.cli.run import run_and_report
     from conjunct.io.case_file import load_case
 
-    items, flags = list(overrides), {}
-    for flag, key, value in (("--radius", "point_contact.radius", radius),
-                             ("--entrainment-speed", "point_contact.entrainment_speed", speed),
-                             ("--approach-speed", "point_contact.approach_speed", approach),
-                             ("--solvation", "point_contact.solvation", solvation),
-                             ("--modulus", "point_contact.modulus", modulus),
-                             ("--hamaker", "point_contact.hamaker", hamaker)):
-        if value is not None:
-            items.append(f"{key}={value}")
-            flags[key] = flag
+    o = FlagOverrides(overrides)
+    o.put_all((("--radius", "point_contact.radius", radius),
+               ("--entrainment-speed", "point_contact.entrainment_speed", speed),
+               ("--approach-speed", "point_contact.approach_speed", approach),
+               ("--solvation", "point_contact.solvation", solvation),
+               ("--modulus", "point_contact.modulus", modulus),
+               ("--hamaker", "point_contact.hamaker", hamaker)))
     if gaps is not None:
-        items += _gap_items(gaps)
-        flags |= {f"study.separation_{k}": "--gaps" for k in ("start", "stop", "step")}
+        o.items += _gap_items(gaps)
+        o.flags |= {f"study.separation_{k}": "--gaps" for k in ("start", "stop", "step")}
     if grid is not None:
-        items.append(_grid_item(grid))
-        flags["point_contact.grid"] = "--grid"
-    with flag_errors(flags):
-        params = load_case(case, items)
+        o.items.append(_grid_item(grid))
+        o.flags["point_contact.grid"] = "--grid"
+    with flag_errors(o.flags):
+        params = load_case(case, o.items)
     out = Path(out_dir)
     if thesis_figures:
         _thesis(params, out)

@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import flag_errors
+from conjunct.cli.shortcut import FlagOverrides, flag_errors
 
 CASES = {"fractal": "thesis-ch9-fractal", "gaussian": "thesis-ch9-statistical"}
 MODELS = ("hertz", "jkr", "dmt", "md")
@@ -107,43 +107,33 @@ def command(case, surface, preset, topography, topography_size, topography_unit,
     gaussian_given = any(values.get(k) is not None for k in _GAUSSIAN_KEYS)
     kind = (surface or ("gaussian" if gaussian_given else "fractal")).lower()
     base = case or CASES[kind]
-    items, flags = [], {}
-
-    def put(key, value, flag):
-        items.append(f"{key}={value}")
-        flags[key] = flag
-
+    o = FlagOverrides()
     if surface is not None and case is not None:
-        put("rough_surface.surface", kind, "--surface")
+        o.put("rough_surface.surface", kind, "--surface")
     if preset is not None:
-        put("rough_surface.preset", preset, "--preset")
+        o.put("rough_surface.preset", preset, "--preset")
     if topography is not None:
-        put("rough_surface.topography", str(Path(topography).resolve()), "--topography")
-        put("rough_surface.surface", kind, "--surface")
-        for flag, key, value in (("--topography-size", "rough_surface.topography_size", topography_size),
-                                 ("--topography-unit", "rough_surface.topography_unit", topography_unit)):
-            if value is not None:
-                put(key, value, flag)
+        o.put("rough_surface.topography", str(Path(topography).resolve()), "--topography")
+        o.put("rough_surface.surface", kind, "--surface")
+        o.put_all((("--topography-size", "rough_surface.topography_size", topography_size),
+                   ("--topography-unit", "rough_surface.topography_unit", topography_unit)))
     for name, text in values.items():
-        if text is not None:
-            put(_QUANTITIES[name][0], text, "--" + name.replace("_", "-"))
+        o.put(_QUANTITIES[name][0], text, "--" + name.replace("_", "-"))
     if separations is not None:
         parts = separations.split(":")
         if len(parts) != 2 or not all(p.strip() for p in parts):
             raise InputError("--separations", separations, "a range START:STOP with units, e.g. 0nm:12nm")
-        put("study.separation_start", parts[0].strip(), "--separations")
-        put("study.separation_stop", parts[1].strip(), "--separations")
-    for flag, key, value in (("--model", "study.model", model and model.lower()),
-                             ("--solvation", "film.solvation", solvation and solvation.lower()),
-                             ("--points", "study.separations", points),
-                             ("--resolution", "rough_surface.resolution", resolution)):
-        if value is not None:
-            put(key, value, flag)
+        o.put("study.separation_start", parts[0].strip(), "--separations")
+        o.put("study.separation_stop", parts[1].strip(), "--separations")
+    o.put_all((("--model", "study.model", model and model.lower()),
+               ("--solvation", "film.solvation", solvation and solvation.lower()),
+               ("--points", "study.separations", points),
+               ("--resolution", "rough_surface.resolution", resolution)))
     if elastoplastic is not None:
-        put("study.elastoplastic", "true" if elastoplastic else "false", "--elastoplastic")
+        o.put("study.elastoplastic", "true" if elastoplastic else "false", "--elastoplastic")
     if unloading:
-        put("study.unloading", "true", "--unloading")
-    items += list(overrides)
-    with flag_errors(flags):
-        params = load_case(base, items)
+        o.put("study.unloading", "true", "--unloading")
+    o.items += list(overrides)
+    with flag_errors(o.flags):
+        params = load_case(base, o.items)
     run_and_report(params, out, plots=plots)

@@ -27,6 +27,28 @@ def split_list(flag: str, text: str) -> list[str]:
     return items
 
 
+class FlagOverrides:
+    """The ``--set`` items a shortcut's flags make (``items``), and the flag that set each key (``flags``).
+
+    ``put`` skips a flag that was not given (None); the items start with ``items``.
+    """
+
+    def __init__(self, items=()):
+        self.items = list(items)
+        self.flags: dict[str, str] = {}
+
+    def put(self, key: str, value, flag: str) -> None:
+        """Add ``key=value`` (unless value is None), set by ``flag``."""
+        if value is not None:
+            self.items.append(f"{key}={value}")
+            self.flags[key] = flag
+
+    def put_all(self, triples) -> None:
+        """`put` each (flag, key, value)."""
+        for flag, key, value in triples:
+            self.put(key, value, flag)
+
+
 @contextlib.contextmanager
 def flag_errors(flags: dict[str, str]):
     """Re-raise an InputError about a case key (``study.gap_start``) naming its flag (``--gap``).
