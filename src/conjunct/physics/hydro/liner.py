@@ -72,13 +72,8 @@ class LinerFilm:
 
     def _overlap(self, a: float, b: float):
         """Cell indices and their overlap lengths (m) with [a, b] (clipped to the liner)."""
-        end = self.z0 + self.dz * self.volume.size
-        a, b = max(a, self.z0), min(b, end)
-        if b <= a:
-            return np.zeros(0, np.int64), np.zeros(0)
-        i0 = min(int((a - self.z0) / self.dz), self.volume.size - 1)
-        i1 = min(int(math.ceil((b - self.z0) / self.dz)), self.volume.size)
-        idx = np.arange(i0, max(i1, i0 + 1))
+        i0, i1, a, b = _cells(self.volume.size, self.z0, self.dz, float(a), float(b))
+        idx = np.arange(i0, i1)
         left = self.z0 + self.dz * idx
         overlap = np.minimum(left + self.dz, b) - np.maximum(left, a)
         return idx, np.maximum(overlap, 0.0)
@@ -223,7 +218,7 @@ class RingOilCoupling:
 
 
 # the per-step exchanges in place (a step sweeps a cell or two: numpy's small-array overhead would
-# cost more than the arithmetic); the same cells and overlaps as `LinerFilm._overlap`
+# cost more than the arithmetic); `LinerFilm._overlap` takes its cells from `_cells` as well
 
 @numba.njit(cache=True)
 def _cells(n, z0, dz, a, b):
@@ -237,13 +232,18 @@ def _cells(n, z0, dz, a, b):
 
 
 @numba.njit(cache=True)
+def _overlap_length(z0, dz, i, a, b):
+    """Length (m) of cell i within [a, b]."""
+    left = z0 + dz * i
+    return max(min(left + dz, b) - max(left, a), 0.0)
+
+
+@numba.njit(cache=True)
 def _take(volume, z0, dz, a, b):
     i0, i1, a, b = _cells(volume.size, z0, dz, a, b)
     taken = 0.0
     for i in range(i0, i1):
-        left = z0 + dz * i
-        overlap = max(min(left + dz, b) - max(left, a), 0.0)
-        remaining = volume[i] * max(1.0 - overlap / dz, 0.0)
+        remaining = volume[i] * max(1.0 - _overlap_length(z0, dz, i, a, b) / dz, 0.0)
         taken += volume[i] - remaining
         volume[i] = remaining
     return taken
@@ -255,12 +255,10 @@ def _deposit(volume, z0, dz, a, b, amount):
     i0, i1, lo, hi = _cells(volume.size, z0, dz, lo, hi)
     total = 0.0
     for i in range(i0, i1):
-        left = z0 + dz * i
-        total += max(min(left + dz, hi) - max(left, lo), 0.0)
+        total += _overlap_length(z0, dz, i, lo, hi)
     if total > 0.0:
         for i in range(i0, i1):
-            left = z0 + dz * i
-            volume[i] += amount * (max(min(left + dz, hi) - max(left, lo), 0.0) / total)
+            volume[i] += amount * (_overlap_length(z0, dz, i, lo, hi) / total)
     else:
         i = int(min(max((a - z0) // dz, 0.0), volume.size - 1))
         volume[i] += amount
