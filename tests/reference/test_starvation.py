@@ -90,14 +90,17 @@ def test_oil_is_conserved_over_the_periodic_cycle(engine_cycles):
 
 def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycles, monkeypatch):
     # Reference: the definition of the periodic state — plain cycle-to-cycle iterates (no
-    # extrapolation of the liner, the ring's film or the bank) continued to a 100× tighter tolerance
-    # (34 cycles at 0.5 µm, coarse). The accelerated default (1e-3) agrees to its tolerance in h_min
-    # and friction (measured 2e-5) in far fewer cycles (measured 12).
+    # extrapolation of the liner, the ring's film or the bank) from the other side: started from the
+    # supply film (0.5 µm) instead of the flooded liner, so the TDC reservoir fills instead of
+    # draining, continued to a 100× tighter tolerance (measured 34 cycles, coarse). The accelerated
+    # default (1e-3, flooded start) agrees to its tolerance in h_min and friction (measured 2e-5, 3e-5) in
+    # far fewer cycles (measured 9).
     import conjunct.cases.liner_oil as liner_oil
 
     real = liner_oil.periodic_orbit
     monkeypatch.setattr(liner_oil, "periodic_orbit",
-                        lambda cycle, y0, **kw: real(lambda y, n: (cycle(y, n)[0], None), y0, **kw))
+                        lambda cycle, y0, **kw: real(lambda y, n: (cycle(y, n)[0], None), np.full_like(y0, 0.5e-6),
+                                                     **kw))
     plain = run_cycle(load_case("thesis-ch2-2000rpm", COARSE + ['oil.supply="0.5 um"',
                                                                 "oil.periodic_tolerance=1e-5", "oil.cycles_max=60"]))
     _, accelerated = engine_cycles

@@ -9,22 +9,31 @@ state of the cycle map, and `conjunct.numerics.periodic.periodic_orbit`
 repeats cycles until that map is periodic. The supply rewrites the film
 ahead of the ring on each down stroke, so most of the liner forgets the last
 cycle at once; the slow part is the oil the ring leaves about its dead
-centres. At a thin supply (0.5 µm) the top dead centre is a reservoir that
-fills over many cycles: the liner cells under the ring at TDC and the film in
-the ring there (θ at its upper nodes) grow together at a nearly constant rate
-(the successive changes' ratio λ ≳ 1, not a geometric decay) until the inlet
-at TDC floods and the excess is scraped; then the map contracts fast (λ ≈ 0.2).
-So the slow state is not the liner alone: the ring's film content θ and the
-oil bank, carried from cycle to cycle, are moved with every extrapolated start
-(same factor as the liner's step), so the whole cycle map is extrapolated
-consistently. λ is the secant slope of the change along the last step,
+centres. The liner cells under the ring at top dead centre are reached only
+by the ring's edges, never by the supply: they and the film in the ring there
+(θ at its upper nodes) form a reservoir. Filled from a thin supply (0.5 µm)
+it grows at a nearly constant rate over many cycles (the successive changes'
+ratio λ ≳ 1, not a geometric decay: 19 plain cycles, 9 with forward steps)
+until the inlet at TDC floods and the excess is scraped; from above, the
+excess is scraped at the first reversal and the map contracts fast (λ ≈ 0.2).
+So the first cycle starts from a flooded liner: everywhere the film at the
+ring's edges in the start state (its clearance there), or the supply if
+thicker. The supply overwrites it ahead of the ring on the first down stroke,
+and the reservoir drains to its level instead of filling (0.5 µm: 5 cycles).
+The periodic state is the same (checked against plain iterates from the
+supply film, `tests/reference/test_starvation.py`).
+
+The accelerator: the ring's film content θ and the oil bank, carried from
+cycle to cycle, are moved with every extrapolated start (same factor as the
+liner's step), so the whole cycle map is extrapolated consistently. λ is the
+secant slope of the change along the last step,
 λ = 1 + (ΔΦ−Δy)·Δy/|Δy|² (after a plain cycle, the ratio of successive
-changes). After two plain cycles, 0 < λ < `SECANT_MAX`: Steffensen–Aitken,
-y + (Φ(y) − y)/(1 − λ), while the residual decreases; λ ≥ `SECANT_MAX` (filling):
-a forward step y + ω(Φ(y) − y), ω doubling from 2 up to `FORWARD_MAX` while the
-filling lasts — an overfilled reservoir spills within a cycle or two. The
-periodicity test is unchanged: the last cycle is a full cycle whose liner film
-repeats within the tolerance.
+changes). 0 < λ < `SECANT_MAX` while the residual decreases:
+Steffensen–Aitken, y + (Φ(y) − y)/(1 − λ); λ ≥ `SECANT_MAX` (a reservoir
+filling): a forward step y + ω(Φ(y) − y), ω doubling from 2 up to
+`FORWARD_MAX` while the filling lasts — an overfilled reservoir spills within
+a cycle or two. The periodicity test is unchanged: the last cycle is a full
+cycle whose liner film repeats within the tolerance.
 """
 
 from __future__ import annotations
@@ -101,7 +110,9 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
     oil, ring = case.oil, case.ring
     half = 0.5 * ring.face_width
     stroke = 2.0 * (case.engine.crank_radius if case.engine is not None else case.rig.crank_radius)
-    liner = LinerFilm(-half, stroke + half, LINER_CELLS, oil.supply)
+    # the flooded start (module docstring): the clearance at the ring's edges, or the supply if thicker
+    start_film = max(oil.supply, float(state.h_old[0]), float(state.h_old[-1]))
+    liner = LinerFilm(-half, stroke + half, LINER_CELLS, start_film)
     positions = ring_position(case, angles)
     coupling = RingOilCoupling(liner, half, positions, u_mean, oil.supply, 1 if case.engine is not None else 0)
     n_rec = angles.size - n_warm
@@ -162,12 +173,11 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
         if last is not None:
             step = y - last["y"]
             ss = float(step @ step)
-            plain = np.array_equal(y, last["end"])  # y = Φ(y_prev): a plain iterate
             if ss > 0.0:
                 # secant slope of the change along the last step (after a plain cycle, the ratio of
                 # successive changes): the slow eigenvalue λ of the cycle map's Jacobian
                 lam = 1.0 + float((change - last["change"]) @ step) / ss
-                if 0.0 < lam < SECANT_MAX and plain and residual < last["residual"]:
+                if 0.0 < lam < SECANT_MAX and residual < last["residual"]:
                     mono = np.full(y.size, lam)  # Steffensen–Aitken: y + (Φ(y) − y)/(1 − λ)
                 elif lam >= SECANT_MAX:
                     forward = min(2.0 * last["forward"], FORWARD_MAX)  # filling: y + ω (Φ(y) − y)
@@ -176,7 +186,7 @@ def starved_march(case, march, state, angles, times, n_warm, u_mean, dx, progres
                          "ring_start": ring_start, "ring_end": ring_state()}
         return np.column_stack([y, end]), mono
 
-    _, cycles, residual = periodic_orbit(cycle, np.full(LINER_CELLS, oil.supply), cycles_max=oil.cycles_max,
+    _, cycles, residual = periodic_orbit(cycle, np.full(LINER_CELLS, start_film), cycles_max=oil.cycles_max,
                                          tolerance=oil.periodic_tolerance, what="liner oil film", positive=False,
                                          descent=False)
     record |= {"position": liner.positions.reshape(LINER_RECORD_CELLS, block).mean(axis=1),
