@@ -83,31 +83,49 @@ def test_oil_is_conserved_over_the_periodic_cycle(engine_cycles):
     assert ds.attrs["oil_balance_error"] < 1e-7
     assert ds.attrs["oil_edge_inflow_m3"] < 1e-20  # edges at p_c draw nothing in
     assert 1 < ds.attrs["oil_cycles_to_periodicity"] <= 30
-    assert ds.attrs["oil_periodicity_residual"] <= 1e-3
+    assert ds.attrs["oil_periodicity_residual"] <= 1e-4  # the default tolerance
     # the inlet takes what the liner offers: the trailing edge leaves all it lets out (per stroke)
     assert float(ds.oil_taken.sum()) == pytest.approx(float(ds.oil_left.sum()), rel=0.05)
 
 
-def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycles, monkeypatch):
-    # Reference: the definition of the periodic state — plain cycle-to-cycle iterates (no
-    # extrapolation of the liner, the ring's film or the bank) from the other side: started from the
-    # supply film (0.5 µm) instead of the flooded liner, so the TDC reservoir fills instead of
-    # draining, continued to a 100× tighter tolerance (measured 34 cycles, coarse). The accelerated
-    # default (1e-3, flooded start) agrees to its tolerance in h_min and friction (measured 2e-5, 3e-5) in
-    # far fewer cycles (measured 9).
+def _plain_from_the_supply(monkeypatch, supply_um, cycles_max):
+    """The periodic state by plain cycle-to-cycle iterates (no extrapolation of the liner, the ring's film
+    or the bank) from the other side: started from the supply film instead of the flooded liner, so the
+    TDC reservoir fills instead of draining; to a tolerance of 1e-5 (coarse)."""
     import conjunct.cases.liner_oil as liner_oil
 
     real = liner_oil.periodic_orbit
     monkeypatch.setattr(liner_oil, "periodic_orbit",
-                        lambda cycle, y0, **kw: real(lambda y, n: (cycle(y, n)[0], None), np.full_like(y0, 0.5e-6),
-                                                     **kw))
-    plain = run_cycle(load_case("thesis-ch2-2000rpm", COARSE + ['oil.supply="0.5 um"',
-                                                                "oil.periodic_tolerance=1e-5", "oil.cycles_max=60"]))
-    _, accelerated = engine_cycles
-    assert plain.attrs["oil_cycles_to_periodicity"] > 2 * accelerated.attrs["oil_cycles_to_periodicity"]
+                        lambda cycle, y0, **kw: real(lambda y, n: (cycle(y, n)[0], None),
+                                                     np.full_like(y0, supply_um * 1e-6), **kw))
+    return run_cycle(load_case("thesis-ch2-2000rpm", COARSE + [f'oil.supply="{supply_um} um"',
+                                                               "oil.periodic_tolerance=1e-5",
+                                                               f"oil.cycles_max={cycles_max}"]))
+
+
+def _assert_same_cycle(accelerated, plain, tolerance):
     for name in ("h_min", "friction"):
         a, b = accelerated[name].values, plain[name].values
-        assert np.max(np.abs(a - b)) <= 1e-3 * np.max(np.abs(b)), name
+        assert np.max(np.abs(a - b)) <= tolerance * np.max(np.abs(b)), name
+
+
+def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycles, monkeypatch):
+    # Reference: the definition of the periodic state — plain iterates from the supply film to 1e-5
+    # (measured 34 cycles at 0.5 µm, coarse). The accelerated default (tolerance 1e-4, flooded start)
+    # agrees in h_min and friction to its tolerance (measured 8e-7, 1.4e-6) in far fewer cycles (measured 12).
+    plain = _plain_from_the_supply(monkeypatch, 0.5, 60)
+    _, accelerated = engine_cycles
+    assert plain.attrs["oil_cycles_to_periodicity"] > 2 * accelerated.attrs["oil_cycles_to_periodicity"]
+    _assert_same_cycle(accelerated, plain, 1e-4)
+
+
+def test_a_thin_supply_reaches_the_periodic_state_within_the_tolerance(monkeypatch):
+    # Reference: as above, at 0.2 µm, the slowest relaxation measured (plain iterates contract by
+    # ≈ 0.86 per cycle: 59 cycles to 1e-5 from either side, which agree to 2e-5). The default
+    # tolerance keeps h_min and friction within 1e-4 of it (measured 5e-5 in 25 cycles); 1e-3 did not (3e-3).
+    accelerated = run_cycle(load_case("thesis-ch2-2000rpm", COARSE + ['oil.supply="0.2 um"']))
+    plain = _plain_from_the_supply(monkeypatch, 0.2, 100)
+    _assert_same_cycle(accelerated, plain, 1e-4)
 
 
 def test_large_supply_on_the_engine_gives_the_flooded_down_strokes(engine_cycles):

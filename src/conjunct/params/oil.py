@@ -39,8 +39,8 @@ class OilSupply:
     """
 
     supply: float | None = None
-    periodic_tolerance: float = quantity("1", low=0.0, high=0.1, default=1e-3)
-    cycles_max: int = 30
+    periodic_tolerance: float = quantity("1", low=0.0, high=0.1, default=1e-4)
+    cycles_max: int = 60
 
     def __post_init__(self):
         check_fields(self, "oil.")
