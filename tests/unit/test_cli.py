@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from conjunct import InputError
 from conjunct.cases.summary import cycle_summary
 from conjunct.cli.main import main
 from conjunct.io.case_file import builtin_case_names, load_case
@@ -261,3 +262,31 @@ def test_implausible_bare_number_warns_in_one_line(tmp_path, capsys):
     err = capsys.readouterr().err.splitlines()
     assert rc == 0 and err == ["conjunct: warning: asperity.radius: 5e+10 nm is far above ~1e+06 nm; a bare number "
                                "is SI (m): did you mean '50 nm'?"]
+
+
+def test_shortcut_set_items_apply_after_the_flags(capsys):
+    # Reference: the documented precedence (README, "The per-model commands are shortcuts") — the same
+    # in every shortcut: a --set item wins over a flag for the same key, refines what a selector flag
+    # chose (a preset's roughness replaced, the source says so), and an error names what the user typed
+    from conjunct.cli.shortcut import FlagOverrides
+
+    o = FlagOverrides()
+    o.put("asperity.radius", "40nm", "--radius")
+    assert o.load("thesis-ch6-asperity", ["asperity.radius=20nm"]).asperity.radius == 20e-9
+    assert o.load("thesis-ch6-asperity", []).asperity.radius == 40e-9
+    o = FlagOverrides()
+    o.put("rough_surface.preset", "thesis-table-9.1-sr0.01", "--preset")
+    case = o.load("thesis-ch9-fractal", ["rough_surface.roughness=5nm"])
+    assert case.surface == "gaussian" and case.roughness == 5e-9 and case.source.endswith("case file sets roughness")
+    o = FlagOverrides()
+    o.put("asperity.radius", "-1nm", "--radius")
+    with pytest.raises(InputError) as err:
+        o.load("thesis-ch6-asperity", [])
+    assert err.value.parameter == "--radius"
+    with pytest.raises(InputError) as err:
+        o.load("thesis-ch6-asperity", ["asperity.radius=-2nm"])
+    assert err.value.parameter == "asperity.radius"
+    # and from the command line: conjunct asperity --radius 40nm --set asperity.radius=-2nm names the key
+    rc = main(["asperity", "--radius", "40nm", "--set", "asperity.radius=-2nm", "--no-plots"])
+    err = capsys.readouterr().err
+    assert rc == 2 and err.count("\n") == 1 and "asperity.radius" in err and "--radius" not in err

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import FlagOverrides, flag_errors
+from conjunct.cli.shortcut import FlagOverrides
 
 DEFAULT_CASE = "thesis-ch6-asperity"
 MODELS = ("hertz", "jkr", "dmt", "md")
@@ -55,9 +55,8 @@ def _quantity_options(func):
               show_default=True, help="Output directory.")
 def command(case, model, poisson, elastoplastic, overrides, plots, outdir, **values):
     from conjunct.cli.run import run_and_report
-    from conjunct.io.case_file import load_case
 
-    o = FlagOverrides(overrides)
+    o = FlagOverrides()
     for name, text in {**values, "poisson": poisson}.items():
         o.put(_key(name), text, "--" + name.replace("_", "-"))
     if model is not None:
@@ -65,6 +64,5 @@ def command(case, model, poisson, elastoplastic, overrides, plots, outdir, **val
     if elastoplastic:
         o.items.append("study.elastoplastic=true")
         o.flags["asperity.hardness"] = "--hardness"
-    with flag_errors(o.flags):
-        params = load_case(case, o.items)
+    params = o.load(case, overrides)
     run_and_report(params, outdir, plots=plots)

@@ -14,7 +14,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import FlagOverrides, flag_errors, quoted_list, split_list
+from conjunct.cli.shortcut import FlagOverrides, quoted_list, split_list
 from conjunct.errors import InputError
 
 DEFAULT_CASE = "thesis-ch8-films"
@@ -66,9 +66,8 @@ def command(case, diameters, packing, adsorption, gap, points, temperature, comp
     A shortcut of `conjunct run thesis-ch8-films`: each flag sets one case key.
     """
     from conjunct.cli.run import run_and_report
-    from conjunct.io.case_file import load_case
 
-    o = FlagOverrides(overrides)
+    o = FlagOverrides()
     for flag, key, text in (("--diameters", "films.diameters", diameters),
                             ("--packing", "films.packing_fractions", packing),
                             ("--adsorption", "films.wall_adsorption", adsorption)):
@@ -78,8 +77,7 @@ def command(case, diameters, packing, adsorption, gap, points, temperature, comp
         o.flags |= {"study.gap_start": "--gap", "study.gap_stop": "--gap"}
     o.put_all((("--points", "study.gaps", points), ("--temperature", "films.temperature", temperature),
                ("--compare", "study.compare", compare)))
-    with flag_errors(o.flags):
-        params = load_case(case, o.items)
+    params = o.load(case, overrides)
     out = Path(out_dir)
     if thesis_figures:
         out.mkdir(parents=True, exist_ok=True)

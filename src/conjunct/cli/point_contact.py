@@ -14,7 +14,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import FlagOverrides, flag_errors
+from conjunct.cli.shortcut import FlagOverrides
 from conjunct.errors import InputError
 
 DEFAULT_CASE = "thesis-ch7-omcts"
@@ -65,9 +65,8 @@ def _grid_item(text: str) -> str:
 def command(case, radius, speed, approach, solvation, gaps, grid, modulus, hamaker, overrides, thesis_figures,
             plots, out_dir):
     from conjunct.cli.run import run_and_report
-    from conjunct.io.case_file import load_case
 
-    o = FlagOverrides(overrides)
+    o = FlagOverrides()
     o.put_all((("--radius", "point_contact.radius", radius),
                ("--entrainment-speed", "point_contact.entrainment_speed", speed),
                ("--approach-speed", "point_contact.approach_speed", approach),
@@ -80,8 +79,7 @@ def command(case, radius, speed, approach, solvation, gaps, grid, modulus, hamak
     if grid is not None:
         o.items.append(_grid_item(grid))
         o.flags["point_contact.grid"] = "--grid"
-    with flag_errors(o.flags):
-        params = load_case(case, o.items)
+    params = o.load(case, overrides)
     out = Path(out_dir)
     if thesis_figures:
         _thesis(params, out)

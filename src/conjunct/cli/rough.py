@@ -15,7 +15,7 @@ from pathlib import Path
 
 import click
 
-from conjunct.cli.shortcut import FlagOverrides, flag_errors
+from conjunct.cli.shortcut import FlagOverrides
 
 CASES = {"fractal": "thesis-ch9-fractal", "gaussian": "thesis-ch9-statistical"}
 MODELS = ("hertz", "jkr", "dmt", "md")
@@ -96,7 +96,6 @@ def command(case, surface, preset, topography, topography_size, topography_unit,
     """
     from conjunct.cli.run import run_and_report
     from conjunct.errors import InputError
-    from conjunct.io.case_file import load_case
 
     out = Path(out_dir)
     if thesis_figures:
@@ -133,7 +132,5 @@ def command(case, surface, preset, topography, topography_size, topography_unit,
         o.put("study.elastoplastic", "true" if elastoplastic else "false", "--elastoplastic")
     if unloading:
         o.put("study.unloading", "true", "--unloading")
-    o.items += list(overrides)
-    with flag_errors(o.flags):
-        params = load_case(base, o.items)
+    params = o.load(base, overrides)
     run_and_report(params, out, plots=plots)

@@ -30,11 +30,11 @@ def split_list(flag: str, text: str) -> list[str]:
 class FlagOverrides:
     """The ``--set`` items a shortcut's flags make (``items``), and the flag that set each key (``flags``).
 
-    ``put`` skips a flag that was not given (None); the items start with ``items``.
+    ``put`` skips a flag that was not given (None).
     """
 
-    def __init__(self, items=()):
-        self.items = list(items)
+    def __init__(self):
+        self.items: list[str] = []
         self.flags: dict[str, str] = {}
 
     def put(self, key: str, value, flag: str) -> None:
@@ -47,6 +47,21 @@ class FlagOverrides:
         """`put` each (flag, key, value)."""
         for flag, key, value in triples:
             self.put(key, value, flag)
+
+    def load(self, case, overrides):
+        """The case ``case`` with the flags' items, then the command line's ``--set`` items ``overrides``.
+
+        The ``--set`` items come last in every shortcut: they win over a flag
+        setting the same key, and refine what a selector flag chose (``conjunct
+        rough --preset P --set rough_surface.roughness=…``). An InputError about
+        a key a flag set names the flag (`flag_errors`); about a key also given
+        with ``--set``, the key.
+        """
+        from conjunct.io.case_file import load_case
+
+        typed = {item.partition("=")[0].strip() for item in overrides}
+        with flag_errors({k: f for k, f in self.flags.items() if k not in typed}):
+            return load_case(case, self.items + list(overrides))
 
 
 @contextlib.contextmanager
