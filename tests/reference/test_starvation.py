@@ -109,6 +109,18 @@ def _assert_same_cycle(accelerated, plain, tolerance):
         assert np.max(np.abs(a - b)) <= tolerance * np.max(np.abs(b)), name
 
 
+def test_summary_reports_the_periodic_state(engine_cycles):
+    # Reference: the Dataset's own values (the summary is a view of them); a flooded cycle has no oil rows
+    from conjunct.cases.summary import cycle_summary
+
+    flooded, ds = engine_cycles
+    rows = {key: value for key, _, value, _, _ in cycle_summary(ds)}
+    assert rows["oil_cycles"] == ds.attrs["oil_cycles_to_periodicity"]
+    assert rows["min_inlet_fill_ratio"] == float(ds.inlet_fill_ratio.min())
+    assert rows["oil_scraped"] == pytest.approx(float(ds.oil_scraped.sum()), rel=1e-15) and rows["oil_scraped"] > 0
+    assert not {"oil_cycles", "min_inlet_fill_ratio", "oil_scraped"} & {r[0] for r in cycle_summary(flooded)}
+
+
 def test_accelerated_cycles_reach_the_plain_iterates_periodic_state(engine_cycles, monkeypatch):
     # Reference: the definition of the periodic state — plain iterates from the supply film to 1e-5
     # (measured 34 cycles at 0.5 µm, coarse). The accelerated default (tolerance 1e-4, flooded start)

@@ -30,6 +30,9 @@ def cycle_summary(ds: xr.Dataset) -> list[SummaryRow]:
     mean effective pressure FMEP = (∮ P dt) / V_d (Pa), with V_d the swept
     volume (``ds.attrs['displacement']``, m³) and one cycle of 720° lasting
     4π/ω s (``ds.attrs['speed']``, rad/s); rigs (no displacement) have no FMEP.
+    A starved cycle (``oil.supply`` set) adds the cycles it took to a periodic
+    liner film, the smallest inlet fill ratio and the oil scraped over the
+    recorded 720° (m³, whole ring).
     """
     a = ds["crank_angle"].values
     h_min = ds["h_min"].values
@@ -51,6 +54,11 @@ def cycle_summary(ds: xr.Dataset) -> list[SummaryRow]:
         cycle_time = 4.0 * np.pi / float(ds.attrs["speed"])
         fmep = mean_power * cycle_time / float(ds.attrs["displacement"])
         rows.insert(5, ("fmep", "ring friction mean effective pressure", fmep, "Pa", "kPa"))
+    if "oil_cycles_to_periodicity" in ds.attrs:
+        rows += [("oil_cycles", "cycles to a periodic liner film", float(ds.attrs["oil_cycles_to_periodicity"]),
+                  "1", "1"),
+                 ("min_inlet_fill_ratio", "smallest inlet fill ratio", float(ds["inlet_fill_ratio"].min()), "1", "1"),
+                 ("oil_scraped", "oil scraped over the cycle (ring)", float(ds["oil_scraped"].sum()), "m^3", "mm^3")]
     return rows
 
 
