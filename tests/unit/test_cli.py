@@ -264,7 +264,7 @@ def test_implausible_bare_number_warns_in_one_line(tmp_path, capsys):
                                "is SI (m): did you mean '50 nm'?"]
 
 
-def test_shortcut_set_items_apply_after_the_flags(capsys):
+def test_shortcut_set_items_apply_after_the_flags(tmp_path, capsys):
     # Reference: the documented precedence (README, "The per-model commands are shortcuts") — the same
     # in every shortcut: a --set item wins over a flag for the same key, refines what a selector flag
     # chose (a preset's roughness replaced, the source says so), and an error names what the user typed
@@ -287,6 +287,6 @@ def test_shortcut_set_items_apply_after_the_flags(capsys):
         o.load("thesis-ch6-asperity", ["asperity.radius=-2nm"])
     assert err.value.parameter == "asperity.radius"
     # and from the command line: conjunct asperity --radius 40nm --set asperity.radius=-2nm names the key
-    rc = main(["asperity", "--radius", "40nm", "--set", "asperity.radius=-2nm", "--no-plots"])
+    rc = main(["asperity", "--radius", "40nm", "--set", "asperity.radius=-2nm", "--no-plots", "--out", str(tmp_path)])
     err = capsys.readouterr().err
     assert rc == 2 and err.count("\n") == 1 and "asperity.radius" in err and "--radius" not in err

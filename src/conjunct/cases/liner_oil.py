@@ -13,9 +13,10 @@ centres. The liner cells under the ring at top dead centre are reached only
 by the ring's edges, never by the supply: they and the film in the ring there
 (θ at its upper nodes) form a reservoir. Filled from a thin supply (0.5 µm)
 it grows at a nearly constant rate over many cycles (the successive changes'
-ratio λ ≳ 1, not a geometric decay: 19 plain cycles, 9 with forward steps)
-until the inlet at TDC floods and the excess is scraped; from above, the
-excess is scraped at the first reversal and the map contracts fast (λ ≈ 0.2).
+ratio λ ≳ 1, not a geometric decay: 19 cycles with Steffensen–Aitken alone,
+9 with forward steps) until the inlet at TDC floods and the excess is
+scraped; from above, the excess is scraped at the first reversal and the map
+contracts fast (λ ≈ 0.2).
 So the first cycle starts from a flooded liner: everywhere the film at the
 ring's edges in the start state (its clearance there), or the supply if
 thicker. The supply overwrites it ahead of the ring on the first down stroke,
