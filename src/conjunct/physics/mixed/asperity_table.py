@@ -103,7 +103,7 @@ def asperity_pressure(h, table):
 
 
 @numba.njit(cache=True, nogil=True)
-def _log_lagrange(t, logs):
+def log_lagrange(t, logs):
     """Four-point (cubic) Lagrange interpolant of ``logs`` at grid position t (nodes at 0, 1, …).
 
     Below the first node (t < 0), continued linearly with the one-sided
@@ -132,7 +132,7 @@ def _pressure_many(h, table, w, dw):
 
 @numba.njit(cache=True, nogil=True)
 def _lagrange_many(h, first, spacing, logs, zeros, out):
-    """exp of `_log_lagrange` at separations ``h`` (m) into ``out``; 0 beyond the last node.
+    """exp of `log_lagrange` at separations ``h`` (m) into ``out``; 0 beyond the last node.
 
     With ``zeros`` (the column holds a 0, ln = −inf), where a stencil node is
     0 the interpolant of the logarithms is not finite, and the values of the
@@ -142,11 +142,11 @@ def _lagrange_many(h, first, spacing, logs, zeros, out):
     top = logs.shape[0] - 1
     for k in range(h.size):
         t = (h[k] - first) / spacing
-        out[k] = 0.0 if t > top else math.exp(_log_lagrange(t, logs))
+        out[k] = 0.0 if t > top else math.exp(log_lagrange(t, logs))
     if zeros:
         for k in range(h.size):
             t = (h[k] - first) / spacing
-            if t <= top and not math.isfinite(_log_lagrange(t, logs)):
+            if t <= top and not math.isfinite(log_lagrange(t, logs)):
                 j = min(max(int(t), 0), top - 1)
                 v = max(t - j, 0.0)
                 out[k] = (1.0 - v) * math.exp(logs[j]) + v * math.exp(logs[j + 1])

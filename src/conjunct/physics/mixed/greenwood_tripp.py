@@ -27,7 +27,7 @@ import numpy as np
 from scipy import special
 
 from conjunct.errors import InputError
-from conjunct.physics.mixed.asperity_table import AsperityTable
+from conjunct.physics.mixed.asperity_table import AsperityTable, log_lagrange
 from conjunct.physics.mixed.friction import boundary_shear_stress
 from conjunct.validation import array, choice, non_negative, number, positive
 
@@ -269,28 +269,10 @@ def greenwood_tripp_interp(lam, lam0, dlam, log_values):
     float
         F_n(λ).
     """
-    m = log_values.shape[0]
     t = (lam - lam0) / dlam
-    if t > m - 1:
+    if t > log_values.shape[0] - 1:
         return 0.0
-    if t < 0.0:
-        slope = (-3.0 * log_values[0] + 4.0 * log_values[1] - log_values[2]) * 0.5
-        return math.exp(log_values[0] + slope * t)
-    i = int(t)
-    if i < 1:
-        i = 1
-    elif i > m - 3:
-        i = m - 3
-    u = t - i  # position relative to node i, stencil i-1 .. i+2
-    f0 = log_values[i - 1]
-    f1 = log_values[i]
-    f2 = log_values[i + 1]
-    f3 = log_values[i + 2]
-    val = (-u * (u - 1.0) * (u - 2.0) / 6.0 * f0
-           + (u + 1.0) * (u - 1.0) * (u - 2.0) / 2.0 * f1
-           - (u + 1.0) * u * (u - 2.0) / 2.0 * f2
-           + (u + 1.0) * u * (u - 1.0) / 6.0 * f3)
-    return math.exp(val)
+    return math.exp(log_lagrange(t, log_values))
 
 
 @numba.njit(cache=True, nogil=True)
